@@ -159,6 +159,13 @@ def _score(rec: Recording, pipe: PeoplePipeline, options: RunOptions, start: int
             "median_bias_removed": float(np.median(debiased)) if debiased.size else None,
             "joints_scored": int(flat.size),
         },
+        # per scored frame, per EVAL_JOINTS joint: estimate − reference [mm] in the world
+        # frame, null where the joint was not valid (samples for perception error models)
+        "error_vectors_mm": {
+            "joints": list(EVAL_JOINTS),
+            "frames": [[None if not np.isfinite(v).all() else [round(float(x), 2) for x in v]
+                        for v in frame_d] for frame_d in d],
+        },
         "rate_hz": frames / total_s if total_s > 0 else None,
         "stages_ms": {s: float(np.median(v)) if v else 0.0 for s, v in stage_samples.items()},
         "counters": dict(pipe.counters),
