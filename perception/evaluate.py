@@ -24,7 +24,7 @@ import numpy as np
 from hri.errors import InputDataError
 from hri.messages import KEYPOINT_NAMES, Skeleton3D
 from perception.people import SCHEDULES, STAGES, PeopleConfig, PeoplePipeline, Schedule
-from perception.pose.backend import BackendName, make_backend
+from perception.pose.backend import BACKENDS, PRECISIONS, BackendName, Precision, make_backend
 from perception.pose.estimator import InputSize, PoseEstimator
 from perception.recording import TRC_TO_COCO18, Recording, open_recording
 
@@ -40,7 +40,8 @@ WRONG_PERSON_M = 0.3  # a "subject" this far (median joint error) from the refer
 class RunOptions:
     """How the pipeline is built: backend, threads, configuration."""
 
-    backend: BackendName = "onnx"
+    backend: BackendName = "openvino"
+    precision: Precision = "bf16"
     threads: int = 1
     workers: int = 2
     config: PeopleConfig = PeopleConfig()
@@ -49,7 +50,8 @@ class RunOptions:
 def make_estimator(options: RunOptions) -> PoseEstimator:
     """Build one pose estimator of a configuration (backend, threads, network input size)."""
     cfg = options.config
-    backend = make_backend(options.backend, intra_op_num_threads=options.threads)
+    backend = make_backend(options.backend, intra_op_num_threads=options.threads,
+                           precision=options.precision)
     return PoseEstimator(backend, InputSize(cfg.input_width, cfg.input_height))
 
 
@@ -180,7 +182,8 @@ def _score(rec: Recording, pipe: PeoplePipeline, options: RunOptions, start: int
 def config_json(options: RunOptions) -> dict[str, Any]:
     """Return the configuration of a run as JSON (the same dict in eval and bench results)."""
     c = options.config
-    return {"backend": options.backend, "threads": options.threads, "workers": options.workers,
+    return {"backend": options.backend, "precision": options.precision,
+            "threads": options.threads, "workers": options.workers,
             "image_height": c.image_height, "input_size": [c.input_width, c.input_height],
             "schedule": c.schedule, "full_every": c.full_every,
             "kcf_scale": c.tracking.kcf_scale, "fragment_gate_px": c.fragment_gate_px}
@@ -192,9 +195,12 @@ def config_json(options: RunOptions) -> dict[str, Any]:
 def add_pipeline_arguments(parser: argparse.ArgumentParser) -> None:
     """Options that build the pipeline (shared by `hri eval perception` and the benchmark)."""
     d = PeopleConfig()
-    parser.add_argument("--backend", choices=("onnx", "torch"), default="onnx")
-    parser.add_argument("--threads", type=int, default=1,
-                        help="ONNX Runtime threads per worker (default 1)")
+    r = RunOptions()
+    parser.add_argument("--backend", choices=BACKENDS, default=r.backend)
+    parser.add_argument("--precision", choices=PRECISIONS, default=r.precision,
+                        help="OpenVINO inference precision (bf16 where the CPU has it)")
+    parser.add_argument("--threads", type=int, default=r.threads,
+                        help="network threads per worker (default 1)")
     parser.add_argument("--workers", type=int, default=2,
                         help="worker threads running views' network passes in parallel")
     parser.add_argument("--image-height", type=int, default=d.image_height,
@@ -214,8 +220,8 @@ def options_from_args(args: argparse.Namespace) -> RunOptions:
     config = replace(PeopleConfig(), image_height=args.image_height,
                      input_width=args.input_size[0], input_height=args.input_size[1],
                      schedule=schedule, full_every=args.full_every)
-    return RunOptions(backend=args.backend, threads=args.threads, workers=args.workers,
-                      config=config)
+    return RunOptions(backend=args.backend, precision=args.precision, threads=args.threads,
+                      workers=args.workers, config=config)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

@@ -1,4 +1,4 @@
-"""Pose network backends: one small base class; torch (reference) and ONNX Runtime (fast).
+"""Pose network backends: one base class; torch (reference), ONNX Runtime, OpenVINO (fastest).
 
 A backend maps a network-sized BGR image to heatmaps and PAFs; resizing, cropping and
 decoding live in `perception.pose.estimator`.
@@ -105,16 +105,7 @@ class OnnxBackend(PoseBackend):
                  graph_optimization: GraphOptimization = "all") -> None:
         import onnxruntime as ort
 
-        if isinstance(model, Path):
-            path = model
-        elif model in ONNX_PATHS:
-            path = ONNX_PATHS[model]
-        else:
-            raise InputDataError(f"unknown ONNX model {model!r}; accepted: {choices(ONNX_PATHS)}")
-        if not path.is_file():
-            raise InputDataError(
-                f"ONNX model {str(path)!r} does not exist; rebuild with "
-                "tools/build_pose_weights.py")
+        path = _onnx_path(model)
         if intra_op_num_threads < 1:
             raise InputDataError(
                 f"intra_op_num_threads is {intra_op_num_threads}; must be >= 1")
@@ -141,14 +132,79 @@ class OnnxBackend(PoseBackend):
         return np.asarray(heatmaps[0]), np.asarray(pafs[0])
 
 
-BackendName = Literal["onnx", "torch"]
+Precision = Literal["f32", "bf16"]
+PRECISIONS: tuple[Precision, ...] = ("f32", "bf16")
 
 
-def make_backend(name: BackendName = "onnx", *, intra_op_num_threads: int = 2,
-                 model: OnnxModel = "fp32") -> PoseBackend:
-    """Build a backend by name; raise InputDataError listing the names accepted."""
+class OpenVinoBackend(PoseBackend):
+    """The same ONNX model on OpenVINO's CPU plugin (measured 1.7x ORT's speed in f32 here).
+
+    precision: the inference precision asked for. "bf16" runs the convolutions in bfloat16
+    on CPUs that have it (AMX/AVX-512 BF16; ~4x ORT's speed here) with float32 accumulation
+    and outputs; on CPUs without it OpenVINO runs f32 and `precision_used` says so. One
+    dynamic-shape model serves every ROI size; threads are not pinned to cores, because
+    the pipeline shares two cores with the controller and the other nodes.
+    """
+
+    name: ClassVar[str] = "openvino"
+
+    def __init__(self, model: OnnxModel | Path = "fp32", num_threads: int = 1,
+                 precision: Precision = "bf16") -> None:
+        import openvino as ov  # optional (the `perception` extra)
+
+        path = _onnx_path(model)
+        if num_threads < 1:
+            raise InputDataError(f"num_threads is {num_threads}; must be >= 1")
+        if precision not in PRECISIONS:
+            raise InputDataError(f"unknown precision {precision!r}; accepted: "
+                                 f"{choices(PRECISIONS)}")
+        core = ov.Core()
+        compiled = core.compile_model(core.read_model(str(path)), "CPU", {
+            "INFERENCE_NUM_THREADS": num_threads,
+            "INFERENCE_PRECISION_HINT": precision,
+            "PERFORMANCE_HINT": "LATENCY",
+            "NUM_STREAMS": 1,
+            "ENABLE_CPU_PINNING": False,
+        })
+        self.precision_used = str(compiled.get_property("INFERENCE_PRECISION_HINT"))
+        self._outputs = (compiled.output("heatmaps"), compiled.output("pafs"))
+        self._request = compiled.create_infer_request()
+        self.model_path = path
+
+    def _run(self, image_nhwc: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        result = self._request.infer({0: image_nhwc})
+        # copies: the request reuses its output buffers on the next call
+        return (np.array(result[self._outputs[0]][0]), np.array(result[self._outputs[1]][0]))
+
+
+def _onnx_path(model: OnnxModel | Path) -> Path:
+    if isinstance(model, Path):
+        path = model
+    elif model in ONNX_PATHS:
+        path = ONNX_PATHS[model]
+    else:
+        raise InputDataError(f"unknown ONNX model {model!r}; accepted: {choices(ONNX_PATHS)}")
+    if not path.is_file():
+        raise InputDataError(
+            f"ONNX model {str(path)!r} does not exist; rebuild with tools/build_pose_weights.py")
+    return path
+
+
+BackendName = Literal["openvino", "onnx", "torch"]
+BACKENDS: tuple[BackendName, ...] = ("openvino", "onnx", "torch")
+
+
+def make_backend(name: BackendName = "openvino", *, intra_op_num_threads: int = 2,
+                 model: OnnxModel = "fp32", precision: Precision = "bf16") -> PoseBackend:
+    """Build a backend by name; raise InputDataError listing the names accepted.
+
+    intra_op_num_threads: threads of one inference (ONNX Runtime and OpenVINO); precision:
+    OpenVINO's inference precision (the other backends run float32).
+    """
+    if name == "openvino":
+        return OpenVinoBackend(model, num_threads=intra_op_num_threads, precision=precision)
     if name == "onnx":
         return OnnxBackend(model, intra_op_num_threads=intra_op_num_threads)
     if name == "torch":
         return TorchBackend()
-    raise InputDataError(f"unknown pose backend {name!r}; accepted: {choices(('onnx', 'torch'))}")
+    raise InputDataError(f"unknown pose backend {name!r}; accepted: {choices(BACKENDS)}")
