@@ -27,3 +27,36 @@ def test_entry_point_runs_as_module() -> None:
                           text=True, check=False)
     assert proc.returncode == 0
     assert "bench" in proc.stdout
+
+
+HEAVY = ("scipy", "cv2", "mujoco", "zenoh", "torch", "onnxruntime", "openvino",
+         "perception.people", "perception.evaluate", "hri.pipeline.replay")
+
+
+def test_parser_build_imports_no_heavy_module() -> None:
+    code = ("import sys; from hri.cli.main import build_parser; build_parser(); "
+            f"print(','.join(m for m in {HEAVY!r} if m in sys.modules))")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          check=True)
+    assert proc.stdout.strip() == ""
+
+
+@pytest.mark.parametrize(("family", "member", "module_name", "option"), [
+    ("bench", "e2e", "hri.bench.e2e", "--seconds"),
+    ("eval", "perception", "perception.evaluate", "--backend"),
+])
+def test_family_member_gets_its_options_and_help_when_chosen(
+        capsys: pytest.CaptureFixture[str], family: str, member: str, module_name: str,
+        option: str) -> None:
+    import importlib
+
+    with pytest.raises(SystemExit) as exc:
+        main([family, member, "--help"])
+    assert exc.value.code == 0
+    out = capsys.readouterr().out
+    assert option in out
+    with pytest.raises(SystemExit):
+        main([family, "--help"])
+    listing = capsys.readouterr().out
+    first_line = (importlib.import_module(module_name).__doc__ or "").strip().split()[:4]
+    assert " ".join(first_line) in " ".join(listing.split())
