@@ -149,16 +149,19 @@ def _scene_with(region: BodyRegion, x: float, speed: float, age: float) -> Safet
                        perception_stamp_s=0.0)
 
 
-def test_contact_speed_allows_for_the_persons_acceleration_over_the_reaction_time() -> None:
+def test_contact_speed_allows_for_the_persons_acceleration_over_reaction_and_braking() -> None:
     params = decision_params(T, 1 / 30)
     rule = make_rule("hri")  # the pipeline's rule, fused path
     hand = params.regions[BodyRegion.HAND]
     # Touching a hand closing at 0.3 m/s (σ 0.1): only the contact speed minus what the hand
-    # can reach by the end of the reaction time is allowed.
+    # can reach by the time the link could be at rest (reaction time, then braking from v_c
+    # at the stopping deceleration) is allowed: v_c + 0.4 + a_h·(T_r + v_c/a_s) = V.
     scene = _scene_with(BodyRegion.HAND, 0.05, 0.3, age=0.0)
     T_r = params.reaction_time(0.0)
-    expected = hand.contact_speed - min(2.0, 0.3 + 0.1 + hand.human_accel * T_r)
-    assert 0.0 < expected < hand.contact_speed - 0.4
+    a_h, a_s = hand.human_accel, params.stop_decel
+    expected = (hand.contact_speed - 0.4 - a_h * T_r) / (1.0 + a_h / a_s)
+    assert 0.0 < expected < hand.contact_speed - 0.4 - a_h * T_r
+    assert np.isclose(expected + 0.4 + a_h * (T_r + expected / a_s), hand.contact_speed)
     assert np.isclose(rule.link_limits(scene, params)[0], expected)
     late = _scene_with(BodyRegion.HAND, 0.05, 0.3, age=0.1)
     assert rule.link_limits(late, params)[0] < expected  # older data, less contact speed

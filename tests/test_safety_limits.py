@@ -99,11 +99,15 @@ def test_head_never_allows_contact_but_a_still_hand_may_be_touched_slowly() -> N
     assert face.link_speed[6] == 0.0 and face.time_scale == 0.0
     hand = decide(HriRule(), scene(boxes([tip], region=BodyRegion.HAND)), PARAMS)
     contact = PARAMS.regions[BodyRegion.HAND].contact_speed
-    # Still at the stamp, but the hand may accelerate at its bound until the arm has reacted.
+    # Still at the stamp, but the hand may accelerate at its bound until the arm has reacted
+    # and then braked from its allowed speed v to rest: v + a_h·(T_r + v/a_s) = contact.
     a_h = PARAMS.regions[BodyRegion.HAND].human_accel
     T_r = PARAMS.reaction_time(0.05)
+    a_s = PARAMS.stop_decel
     assert 0.0 < contact - a_h * T_r < contact
-    assert hand.link_speed[6] == pytest.approx(contact - a_h * T_r)
+    v = hand.link_speed[6]
+    assert 0.0 < v < contact - a_h * T_r
+    assert v + a_h * (T_r + v / a_s) == pytest.approx(contact)
     # A hand pushing into the link at 1 m/s leaves only contact - 1 m/s for the robot.
     pushing = boxes([tip], region=BodyRegion.HAND, v=[0.0, 0.0, 1.0])
     gap, normal = pair_geometry(SEG[6:], ROBOT.radii[6:], pushing)
@@ -352,9 +356,10 @@ def test_contact_speed_holds_while_the_person_accelerates_over_the_reaction_time
         v_n: float, sigma: float, age: float, offset: float, region: BodyRegion,
         per_link: bool) -> None:
     # A body part touching the tool link (gap < 0), closing at v_n (+σ) at the stamp, keeps
-    # accelerating at its region's bound until the arm has reacted (T_r after the stamp),
-    # never faster than the cap max(ISO 13855, measured). Whatever the arm is allowed, the
-    # relative speed at contact must stay within the region's limit (or the arm is at rest).
+    # accelerating at its region's bound until the arm has reacted (T_r after the stamp) and
+    # braked from the allowed speed to rest (v/a_s more), never faster than the cap
+    # max(ISO 13855, measured). Whatever the arm is allowed, the relative speed at contact
+    # must stay within the region's limit (or the arm is at rest).
     tip = SEG[6, 1]
     axis = (SEG[6, 1] - SEG[6, 0]) / np.linalg.norm(SEG[6, 1] - SEG[6, 0])
     side = np.cross(axis, [1.0, 0.0, 0.0] if abs(axis[0]) < 0.9 else [0.0, 1.0, 0.0])
@@ -364,7 +369,6 @@ def test_contact_speed_holds_while_the_person_accelerates_over_the_reaction_time
     limit = PARAMS.regions[region]
     T_r = PARAMS.reaction_time(age)
     cap = max(2.0, v_n + sigma)
-    closing_at_reaction = min(cap, v_n + sigma + limit.human_accel * T_r)
     gap, normal = pair_geometry(SEG, ROBOT.radii, hb)
     assert gap[6, 0] < 0.0
     decel = np.linspace(1.0, 4.0, 7) if per_link else None
@@ -373,7 +377,9 @@ def test_contact_speed_holds_while_the_person_accelerates_over_the_reaction_time
                      hitboxes=hb, perception_stamp_s=hb.stamp_s, link_decel=decel)
     fused = float(HriRule().link_limits(sc, PARAMS)[6])
     reference = float(hitbox_limits(gap, normal, hb, PARAMS, T_r, a_s=decel)[6, 0])
+    a_s = float(decel[6]) if decel is not None else PARAMS.stop_decel
     for allowed in (fused, reference):
         assert allowed >= 0.0
-        assert allowed <= 1e-12 or allowed + closing_at_reaction <= limit.contact_speed + 1e-9
+        closing = min(cap, v_n + sigma + limit.human_accel * (T_r + allowed / a_s))
+        assert allowed <= 1e-12 or allowed + closing <= limit.contact_speed + 1e-9
     assert fused == pytest.approx(reference, abs=1e-9)

@@ -70,3 +70,18 @@ def test_contact_speed_from_the_stamp_speed_alone_is_refuted() -> None:
     assert result.replay is not None and result.replay.violated, result.replay
     # The claim as registered (with a_h·T_r) is proved.
     assert discharge(SP_CONTACT, timeout_ms=60_000).result == "proved"
+
+
+def test_contact_speed_without_the_braking_stretch_is_refuted() -> None:
+    # The former v_c = V − min(v_cap, v_n⁺ + a_h·T_r): over the braking stretch after the
+    # reaction time the person keeps accelerating; Z3 must find it, the replay confirm it.
+    def reaction_only(_term: Any, v: Mapping[str, Any]) -> Any:
+        V, vn, vc, cap, ah, tr = v["V"], v["v_n"], v["v_c"], v["v_cap"], v["a_h"], v["T_r"]
+        rising = z3.If(vn >= 0, vn, 0 * vn) + ah * tr
+        closing = z3.If(cap <= rising, cap, rising)
+        return vc == z3.If(V - closing >= 0, V - closing, 0 * V)
+
+    result = discharge(SP_CONTACT.mutated("contact_speed", reaction_only, "reaction-only"),
+                       timeout_ms=60_000)
+    assert result.result == "counterexample"
+    assert result.replay is not None and result.replay.violated, result.replay

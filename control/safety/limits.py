@@ -168,7 +168,8 @@ class HriRule(SpeedRule):
     Keeps the per-hitbox constants of the last perception frame (`pairs.prepare`): the
     cycle runs several times per frame. The cache is an optimisation only; results equal
     `pairs.hitbox_limits` on `pairs.pair_geometry` (tested). The contact speed allows for the
-    person accelerating over the reaction time (`pairs.contact_closing_speed`); each link
+    person accelerating over the reaction time and the braking stretch
+    (`separation.contact_link_speed`); each link
     brakes at the scene's `link_decel` where given, else at `SafetyParams.stop_decel`.
     """
 

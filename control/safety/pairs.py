@@ -21,6 +21,7 @@ from control.safety.separation import (
     ISO13855_NEAR_DISTANCE,
     ISO13855_NEAR_SPEED,
     ROOT_SHAVE,
+    contact_link_speed,
     iso13855_speed,
     max_link_speed,
     protective_separation,
@@ -89,34 +90,21 @@ def pair_geometry(link_segments: FloatArray, link_radii: FloatArray, hb: HitboxA
     return gap, normal.reshape(n, h, 3)
 
 
-def contact_closing_speed(v_n: FloatArray, v_cap: FloatArray, a_h: FloatArray,
-                          T_r: float | FloatArray) -> FloatArray:
-    """Person's largest closing speed [m/s] within T_r [s] of the perception stamp.
-
-    min(v_cap, max(v_n, 0) + a_h·T_r).
-
-    The link's allowed contact speed is the region's contact speed minus this: a person who
-    accelerates at a_h after the perception stamp closes faster by a_h·T_r by the time the arm
-    has reacted, and never faster than v_cap. Arrays broadcast.
-    """
-    result: FloatArray = np.minimum(v_cap, np.maximum(v_n, 0.0) + a_h * T_r)
-    return result
-
-
 def closing_model(gap: FloatArray, normal: FloatArray, hb: HitboxArrays, params: SafetyParams,
-                  T_r: float | None = None
+                  T_r: float | None = None, a_s: FloatArray | float | None = None
                   ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, FloatArray]:
     """Per-pair inputs of `max_link_speed`: (v_n, v_cap, a_h, v_c, margin), each (P, H).
 
     Closing speed of hitbox j towards the point: max over its endpoints of n·v + k·sigma
     (where n is undefined, the full endpoint speed); measured hitboxes use their region's
     acceleration bound and the ISO 13855 speed as cap, unmeasured ones the ISO speed itself.
-    Contact-allowed regions let the link arrive at the region's contact speed minus the
-    person's closing speed by the end of the reaction time T_r [s]
-    (`contact_closing_speed`: the speed at the stamp plus a_h·T_r, capped at v_cap); margin =
-    C + Z_d + Z_r + region clearance. T_r None: the person's speed at the stamp only (for
-    ground-truth hitboxes at the instant judged, e.g. a violation oracle; never for a rule
-    acting on perceived hitboxes).
+    Contact-allowed regions let the link arrive at `separation.contact_link_speed`: the
+    region's contact speed minus the person's closing speed after accelerating over the
+    reaction time T_r [s] and the link's braking stretch v_c/a_s (a_s: stopping deceleration
+    [m/s²], a float or one per point (P,); None: params.stop_decel); margin = C + Z_d + Z_r +
+    region clearance. T_r None: the person's speed at the stamp only, V − min(v_cap, v_n⁺)
+    (for ground-truth hitboxes at the instant judged, e.g. a violation oracle; never for a
+    rule acting on perceived hitboxes).
     """
     regions = params.regions
     reg = hb.region
@@ -130,8 +118,14 @@ def closing_model(gap: FloatArray, normal: FloatArray, hb: HitboxArrays, params:
     v_n = np.where(measured, np.maximum(n_v0, n_v1) + hb.speed_sigma[None, :], iso)
     v_cap = np.maximum(iso, v_n)
     a_h = np.where(measured, regions.human_accels[reg][None, :], 0.0)
-    closing = contact_closing_speed(v_n, v_cap, a_h, 0.0 if T_r is None else T_r)
-    v_c = np.maximum(0.0, regions.contact_speeds[reg][None, :] - closing)
+    contact = regions.contact_speeds[reg][None, :]
+    if T_r is None:
+        v_c = np.maximum(0.0, contact - np.minimum(v_cap, np.maximum(v_n, 0.0)))
+    else:
+        decel = np.asarray(params.stop_decel if a_s is None else a_s, dtype=np.float64)
+        if decel.ndim == 1:
+            decel = decel[:, None]
+        v_c = contact_link_speed(contact, v_n, v_cap, a_h, T_r, decel)
     margin = params.margin + regions.clearances[reg][None, :]
     return v_n, v_cap, a_h, v_c, margin
 
@@ -144,7 +138,7 @@ def hitbox_limits(gap: FloatArray, normal: FloatArray, hb: HitboxArrays, params:
     `fast_link_limits` is the fused hot path of the same mathematics. a_s: the stopping
     deceleration [m/s²], a float or one per point (P,); None: params.stop_decel.
     """
-    v_n, v_cap, a_h, v_c, margin = closing_model(gap, normal, hb, params, T_r)
+    v_n, v_cap, a_h, v_c, margin = closing_model(gap, normal, hb, params, T_r, a_s)
     decel = params.stop_decel if a_s is None else np.asarray(a_s, dtype=np.float64)
     if isinstance(decel, np.ndarray) and decel.ndim == 1:
         decel = decel[:, None]
@@ -266,7 +260,7 @@ def fast_link_limits(link_segments: FloatArray, link_radii: FloatArray, prep: Pr
     - max(r_cap, min(r_0, r_1), v_c) with −1 for an infeasible piece equals
       `separation.max_link_speed`'s combination (feasible roots are ≥ −1e-9 > −1, and
       max(·, v_c) distributes over the min);
-    - v_c as `closing_model` with T_r (`contact_closing_speed`).
+    - v_c as `closing_model` with T_r and a_s (`separation.contact_link_speed`).
 
     a_s: the stopping deceleration [m/s²]: the float the hitboxes were prepared for, or one per
     link (n,) (its constants are then computed here, each cycle).
@@ -323,9 +317,10 @@ def fast_link_limits(link_segments: FloatArray, link_radii: FloatArray, prep: Pr
     iso = np.where(gap <= _ISO_NEAR_DISTANCE, _ISO_NEAR_SPEED, _ISO_FAR_SPEED)
     v_n = np.where(prep.measured, v_meas, iso)
     v_cap = np.maximum(iso, v_n)
-    # The person may accelerate for T_r after the stamp: `contact_closing_speed`.
-    v_c = np.maximum(prep.contact - np.minimum(v_cap, np.maximum(v_n, _0) + prep.accel * T_r),
-                     _0)
+    # The person may accelerate for T_r and the braking stretch: `contact_link_speed`.
+    v_c = np.maximum(np.maximum(prep.contact - v_cap,
+                                (prep.contact - np.maximum(v_n, _0) - prep.accel * T_r)
+                                / (_1 + prep.accel * inv_as)), _0)
     va = np.empty((3, n, H))  # v_c + α for the pieces (cap: v_cap; 0; v_n)
     np.add(v_c, v_cap, out=va[0])
     va[1] = v_c

@@ -8,9 +8,11 @@ by ≤ a_h per second and never exceeds v_cap integrates to exactly them). The c
 g ≥ S_p(v), the gap stays ≥ the margin until the link is down to v_c — so the arm has stopped
 before contact, or touches at no more than the region's allowed speed. Plus the closed-form
 inverse: the root `max_link_speed` takes really satisfies g ≥ S_p(v), and nothing above it does.
-And the contact speed: a link allowed v_c = V − min(v_cap, max(v_n, 0) + a_h·T_r)
-(`pairs.contact_closing_speed`) touches a person who accelerated since the stamp at no more than
-the region's V (the closing speed at the stamp alone would not do: its mutation test).
+And the contact speed: a link allowed v_c = max(0, V − v_cap, (V − v_n⁺ − a_h·T_r)/(1 + a_h/a_s))
+(`separation.contact_link_speed`) touches a person who accelerated since the stamp — over the
+reaction time and the braking stretch v_c/a_s until the link can be at rest — at no more than
+the region's V (the closing speed at the stamp alone, or a_h·T_r without the braking stretch,
+would not do: the mutation tests).
 The formulas come from the operator-only functions of `separation`, shared with the numerics.
 """
 
@@ -82,37 +84,40 @@ def _root_claim(v: Vars) -> Claim:
     )
 
 
-def contact_closing_bound(v_n: Any, v_cap: Any, a_h: Any, T_r: Any) -> Any:
-    """`pairs.contact_closing_speed` on Z3 terms: min(v_cap, max(v_n, 0) + a_h·T_r)."""
-    rising = z3.If(v_n >= 0, v_n, 0 * v_n) + a_h * T_r
-    return z3.If(v_cap <= rising, v_cap, rising)
+def contact_speed_bound(V: Any, v_n: Any, v_cap: Any, a_h: Any, T_r: Any, a_s: Any) -> Any:
+    """`separation.contact_link_speed` on Z3 terms (see there for the formula)."""
+    rising = (V - z3.If(v_n >= 0, v_n, 0 * v_n) - a_h * T_r) / (1 + a_h / a_s)
+    capped = V - v_cap
+    best = z3.If(capped >= rising, capped, rising)
+    return z3.If(best >= 0, best, 0 * V)
 
 
 def _contact_claim(v: Vars) -> Claim:
-    # The person's closing speed u at a time t within the reaction time (the arm's command
-    # holds that long; the next one sees newer data) started ≤ v_n, grew ≤ a_h per second and
-    # never exceeds v_cap; the link moves at v ≤ v_c.
-    vv, vc, tr, vn, cap, ah, t, u, V = (v[k] for k in ("v", "v_c", "T_r", "v_n", "v_cap",
-                                                       "a_h", "t", "u", "V"))
-    closing = contact_closing_bound(vn, cap, ah, tr)
+    # The decided v_c holds for the reaction time; then the link may have to brake to rest (a
+    # later, stricter decision) at ≥ a_s, which ends by T_r + v_c/a_s: until then only this
+    # decision's bound on the person holds. The person's closing speed u at a time t in that
+    # window started ≤ v_n, grew ≤ a_h per second and never exceeds v_cap; the link's speed w
+    # never rises above its speed v ≤ v_c at the decision.
+    vv, vc, tr, a, vn, cap, ah, t, u, w, V = (
+        v[k] for k in ("v", "v_c", "T_r", "a_s", "v_n", "v_cap", "a_h", "t", "u", "w", "V"))
     return Claim(
-        (("params", z3.And(tr > 0, ah >= 0, V >= 0, cap >= 0)),
-         ("time", z3.And(t >= 0, t <= tr)),
+        (("params", z3.And(tr > 0, a > 0, ah >= 0, V >= 0, cap >= 0)),
+         ("time", z3.And(t >= 0, t <= tr + vc / a)),
          ("human_speed", z3.And(u <= vn + ah * t, u <= cap)),
-         ("contact_speed", vc == z3.If(V - closing >= 0, V - closing, 0 * V)),
-         ("link_speed", z3.And(vv >= 0, vv <= vc))),
-        z3.Or(vv + u <= V, vv == 0),
+         ("contact_speed", vc == contact_speed_bound(V, vn, cap, ah, tr, a)),
+         ("link_speed", z3.And(vv >= 0, vv <= vc, w >= 0, w <= vv))),
+        z3.Or(w + u <= V, w == 0),
     )
 
 
 def _replay_contact(values: Mapping[str, Fraction], _ob: Obligation | None = None) -> Replay:
     # The fastest person the hypotheses allow: from v_n at a_h, capped at v_cap, at time t.
-    t, vv, V = values["t"], values["v"], values["V"]
+    t, w, V = values["t"], values["w"], values["V"]
     human = min(values["v_cap"], values["v_n"] + values["a_h"] * t)
-    rel = vv + human
-    return Replay(violated=vv > 0 and rel > V,
+    rel = w + human
+    return Replay(violated=w > 0 and rel > V,
                   detail=f"at t={float(t):.6g} s the person closes at {float(human):.6g} m/s, "
-                         f"the link at {float(vv):.6g} m/s: contact at {float(rel):.6g} m/s "
+                         f"the link at {float(w):.6g} m/s: contact at {float(rel):.6g} m/s "
                          f"against the region's {float(V):.6g} m/s")
 
 
@@ -169,12 +174,14 @@ SP_ROOT = Obligation(
 
 SP_CONTACT = Obligation(
     name="ssm-contact-speed",
-    statement="T_r>0, a_h≥0, V≥0, 0≤t≤T_r, u(t)≤v_n+a_h·t, u(t)≤v_cap, "
-              "v_c = max(0, V − min(v_cap, max(v_n,0) + a_h·T_r)), 0≤v≤v_c ⟹ v + u(t) ≤ V ∨ v = 0",
-    variables=("v", "v_c", "T_r", "v_n", "v_cap", "a_h", "t", "u", "V"), build=_contact_claim,
-    replay=_replay_contact,
+    statement="T_r,a_s>0, a_h≥0, V≥0, 0≤t≤T_r+v_c/a_s, u(t)≤v_n+a_h·t, u(t)≤v_cap, "
+              "v_c = max(0, V − v_cap, (V − max(v_n,0) − a_h·T_r)/(1 + a_h/a_s)), "
+              "0≤w(t)≤v≤v_c ⟹ w(t) + u(t) ≤ V ∨ w(t) = 0",
+    variables=("v", "v_c", "T_r", "a_s", "v_n", "v_cap", "a_h", "t", "u", "w", "V"),
+    build=_contact_claim, replay=_replay_contact,
     meaning="a link at its allowed contact speed touches the body part at no more than the "
-            "region's limit, although the person accelerated after the perception stamp",
+            "region's limit, although the person accelerated after the perception stamp, over "
+            "the reaction time and the braking stretch until the link can be at rest",
 )
 
 

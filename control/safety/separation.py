@@ -18,6 +18,18 @@ Human closing travel (per hitbox, all bounds on the component towards the link):
   person walking away who turns and comes back within T is covered;
 - unmeasured (ISO 13855): S_h = K·T, K = 2.0 m/s within 0.5 m, 1.6 m/s beyond.
 
+Contact speed (regions where contact is allowed, limit V on the relative speed): the person
+may keep accelerating not only over the reaction time but over the braking stretch that
+follows it — a link at v ≤ v_c whose next command is "slower" (or "stop") needs up to
+T_s = v_c/a_s more to get there, and until then only this decision's bound holds. So the
+closing speed at contact is bounded by u ≤ min(v_cap, v_n⁺ + a_h·(T_r + T_s)) with
+T_s = v_c/a_s, and v_c + u ≤ V solves to (`contact_link_speed`)
+
+    v_c = max(0, V − v_cap, (V − v_n⁺ − a_h·T_r) / (1 + a_h/a_s)).
+
+Human acceleration bound a_h: per body region (regions.toml: hands 10 m/s² from minimum-jerk
+reaching, Flash & Hogan 1985; torso 3 m/s²; head, neck, legs 5 m/s²).
+
 Each piece is quadratic in v, so the inverse (the largest v with gap ≥ S_p(v)) is closed form.
 The operator-only functions below take floats or Z3 terms (proofs.py uses them).
 """
@@ -126,6 +138,24 @@ def _largest_root(alpha: FloatArray, beta: FloatArray, gap: FloatArray, v_c: Flo
     # Step a hair inside so rounding never puts S_p(v) above the gap.
     root = root - ROOT_SHAVE * (1.0 + np.abs(root))
     return np.where(at_vc <= 0.0, np.maximum(root, v_c), -1.0)
+
+
+def contact_link_speed(V: ArrayLike, v_n: ArrayLike, v_cap: ArrayLike, a_h: ArrayLike,
+                       T_r: ArrayLike, a_s: ArrayLike) -> FloatArray:
+    """Largest link speed v_c [m/s] at which contact stays within the region's V [m/s].
+
+    max(0, V − v_cap, (V − max(v_n, 0) − a_h·T_r)/(1 + a_h/a_s)): the person closes at no more
+    than min(v_cap, max(v_n, 0) + a_h·(T_r + v_c/a_s)) until the link can have braked from v_c
+    to rest (module docstring; `proofs.SP_CONTACT`). Arrays broadcast; a_s > 0.
+    """
+    vv = np.asarray(V, dtype=np.float64)
+    ah = np.asarray(a_h, dtype=np.float64)
+    rising = ((vv - np.maximum(np.asarray(v_n, dtype=np.float64), 0.0)
+               - ah * np.asarray(T_r, dtype=np.float64))
+              / (1.0 + ah / np.asarray(a_s, dtype=np.float64)))
+    result: FloatArray = np.maximum(0.0, np.maximum(vv - np.asarray(v_cap, dtype=np.float64),
+                                                     rising))
+    return result
 
 
 def max_link_speed(gap: ArrayLike, *, v_n: ArrayLike, v_cap: ArrayLike, a_h: ArrayLike,
