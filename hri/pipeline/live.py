@@ -12,12 +12,13 @@ from __future__ import annotations
 import contextlib
 import json
 import logging
+import math
 import os
 import sys
 import threading
 import time
 from collections.abc import Callable, Iterator
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -113,12 +114,27 @@ class PlayClock:
             time.sleep(delay)
 
 
+@dataclass
+class PaceStats:
+    """What a paced source did: frames delivered, frames dropped because a newer one was due.
+
+    A consumer slower than the frame rate always gets the newest frame; the ones it missed
+    are counted here (a dropped frame costs no latency, a queued one would).
+    """
+
+    delivered: int = 0
+    dropped_stale: int = 0
+    unreadable: int = 0
+
+
 def paced_recording(scene: Scene, clock: PlayClock, every: int,
-                    stop: threading.Event) -> Iterator[SourceItem]:
+                    stop: threading.Event,
+                    stats: PaceStats | None = None) -> Iterator[SourceItem]:
     """Yield the recording's frames at the recorded rate, following the shared timeline.
 
-    Only every ``every``-th tick is delivered (the perception rate); a slow consumer skips
-    ticks rather than falling behind.
+    Only every ``every``-th tick is delivered (the perception rate). Each request gets the
+    newest tick already "captured" (play time past its stamp), or sleeps until the next one
+    is; ticks a slow consumer missed are dropped and counted in ``stats``, never queued.
     """
     src = scene.source
     cache: dict[int, dict[str, Any]] = {}
@@ -127,6 +143,7 @@ def paced_recording(scene: Scene, clock: PlayClock, every: int,
     if not cache:
         return
     tl = scene.timeline
+    st = stats if stats is not None else PaceStats()
     last = -1
     while not stop.is_set():
         tick = tl.tick_at(clock.now())
@@ -134,11 +151,15 @@ def paced_recording(scene: Scene, clock: PlayClock, every: int,
         if tick <= last:
             clock.sleep_until(tl.start_s + (last + every) / tl.fps)
             continue
+        if last >= 0:
+            st.dropped_stale += (tick - last) // every - 1
         last = tick
         index, direction = tl.position(tick)
         views = cache.get(index)
         if views is None:  # a frame the reader skipped (corrupt): nothing to deliver
+            st.unreadable += 1
             continue
+        st.delivered += 1
         yield SourceItem(RigFrame(views=views, stamp_s=tl.start_s + tick / tl.fps,
                                   frame_index=index), tick, direction)
 
@@ -153,10 +174,29 @@ def replace_loop(src: Any) -> Iterator[SourceItem]:
         src.loop, src.max_ticks = saved_loop, saved_max
 
 
+@dataclass(frozen=True)
+class BuiltNode:
+    """A node as `run_node` built it, handed to ``on_built`` before its loop starts.
+
+    name: node name; node: the `PerceptionNode`, `SafetyNode`, `ControllerNode` or
+    `SimulationNode`; clock: the shared play clock; pace: the paced source's counters
+    (perception on a recording only).
+    """
+
+    name: str
+    node: Any
+    clock: PlayClock
+    pace: PaceStats | None = None
+
+
 def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
              origin: float | None = None, transport: TransportConfig | None = None,
-             on_ready: Callable[[], None] | None = None, rerun_path: str | None = None) -> int:
-    """Run one node until ``stop`` is set; returns an exit status (0: clean stop)."""
+             on_ready: Callable[[], None] | None = None, rerun_path: str | None = None,
+             on_built: Callable[[BuiltNode], None] | None = None) -> int:
+    """Run one node until ``stop`` is set; returns an exit status (0: clean stop).
+
+    on_built: called with the node once it is built (benchmarks attach their probes there).
+    """
     if name not in NODE_NAMES:
         raise ConfigError(f"unknown node {name!r}; accepted: {choices(NODE_NAMES)}")
     origin = play_origin() if origin is None else origin
@@ -176,31 +216,38 @@ def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
                                 scene.source.rig, scene.source.fps)
             perception = PerceptionNode(cfg.perception, scene.source.rig, det, node)
             frames: Iterator[SourceItem]
+            pace: PaceStats | None = None
             if cfg.source.kind == "cameras":
                 views = cfg.source.views or scene.source.views
                 frames = iter(CameraSource(cfg.source.devices, views, scene.source.rig,
                                            stall_s=cfg.source.stall_s, clock=clock.now))
             else:
-                frames = paced_recording(scene, clock, cfg.perception.every, stop)
+                pace = PaceStats()
+                frames = paced_recording(scene, clock, cfg.perception.every, stop, pace)
+            if on_built is not None:
+                on_built(BuiltNode(name, perception, clock, pace))
             for item in frames:
                 if stop.is_set():
                     break
                 perception.step(item)
         elif name == "safety":
-            safety = SafetyNode(cfg.safety, params, scene.robot, node)
+            safety = SafetyNode(cfg.safety, params, scene.robot, node, history=HISTORY)
+            if on_built is not None:
+                on_built(BuiltNode(name, safety, clock))
             while not stop.is_set():
                 safety.step(0.1)
         elif name == "controller":
             task = WaypointCycle.for_task(scene.robot, cfg.task)
             ctl = ControllerNode(scene.robot, cfg.safety, params, node,
-                                 task_waypoints=task.waypoints)
+                                 task_waypoints=task.waypoints, history=HISTORY)
+            if on_built is not None:
+                on_built(BuiltNode(name, ctl, clock))
             try:
-                loop = TimeTriggeredLoop(T, _PlayLoopClock(clock), keep_ticks=False)
-                loop.run(lambda _i, deadline: _tick(ctl.step, deadline, stop), 2**62)
+                run_periodic(clock, T, 0.0, ctl.step, stop)
             finally:
                 ctl.close()
         elif name == "simulation":
-            _run_arm(cfg, scene, node, clock, stop)
+            _run_arm(cfg, scene, node, clock, stop, on_built)
         elif name == "recorder":
             from hri.viz.sink import RerunSink
 
@@ -215,16 +262,52 @@ def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
 
 
 class _PlayLoopClock:
-    """`control.loop.Clock` over play time."""
+    """`control.loop.Clock` over play time, shifted by ``phase_s`` (loop time = play − phase).
 
-    def __init__(self, clock: PlayClock) -> None:
+    ``align(period_s)`` sleeps to the next multiple of the period in loop time and makes the
+    loop's first reading exactly that instant, so every process's loop runs on one grid of
+    play time (its deadlines are ``k·T + phase``), whenever it started.
+    """
+
+    def __init__(self, clock: PlayClock, phase_s: float = 0.0) -> None:
         self._clock = clock
+        self.phase_s = phase_s
+        self._snap: tuple[float, float] | None = None
+
+    def align(self, period_s: float) -> None:
+        """Sleep to the next grid instant; the next ``now()`` reads it exactly."""
+        grid = math.ceil(self.now() / period_s) * period_s
+        self.sleep_until(grid)
+        self._snap = (grid, period_s)
 
     def now(self) -> float:
-        return self._clock.now()
+        t = self._clock.now() - self.phase_s
+        if self._snap is not None:
+            (grid, period), self._snap = self._snap, None
+            if grid <= t < grid + period:
+                return grid
+        return t
 
     def sleep_until(self, t: float) -> None:
-        self._clock.sleep_until(t)
+        self._clock.sleep_until(t + self.phase_s)
+
+
+ARM_PHASE = 0.4
+"""The arm's period starts this fraction of T after the controller's on the shared grid: the
+command decided at k·T (≈1 ms) and sent (a loopback hop, < 1 ms) is applied in the same
+period, not up to T later as with loops started at arbitrary instants."""
+
+HISTORY = 10_000
+"""Samples a live node keeps per statistics series (it runs for days; replay keeps all)."""
+
+
+def run_periodic(clock: PlayClock, period_s: float, phase_s: float,
+                 step: Callable[[float], Any], stop: threading.Event) -> None:
+    """Call ``step(play time)`` every period on the shared grid ``k·T + phase_s`` until stop."""
+    loop_clock = _PlayLoopClock(clock, phase_s)
+    loop_clock.align(period_s)
+    loop = TimeTriggeredLoop(period_s, loop_clock, keep_ticks=False)
+    loop.run(lambda _i, deadline: _tick(step, deadline + phase_s, stop), 2**62)
 
 
 def _tick(step: Callable[[float], Any], deadline: float, stop: threading.Event) -> bool:
@@ -233,15 +316,17 @@ def _tick(step: Callable[[float], Any], deadline: float, stop: threading.Event) 
 
 
 def _run_arm(cfg: CellConfig, scene: Scene, node: Node, clock: PlayClock,
-             stop: threading.Event) -> None:
+             stop: threading.Event,
+             on_built: Callable[[BuiltNode], None] | None = None) -> None:
     """Run the arm's loop; on stop it brakes to rest before the node goes away."""
     task = WaypointCycle.for_task(scene.robot, cfg.task)
     sim = SimulationNode(scene.robot, cfg.controller, task, node, truth=scene.truth,
                          keep_series=False)
+    if on_built is not None:
+        on_built(BuiltNode("simulation", sim, clock))
     T = cfg.controller.period_s
     try:
-        loop = TimeTriggeredLoop(T, _PlayLoopClock(clock), keep_ticks=False)
-        loop.run(lambda _i, deadline: _tick(sim.step, deadline, stop), 2**62)
+        run_periodic(clock, T, ARM_PHASE * T, sim.step, stop)
         # Stop the arm first: brake (no command accepted any more) until at rest.
         sim.force_brake = True
         t = clock.now()
@@ -256,4 +341,6 @@ def _run_arm(cfg: CellConfig, scene: Scene, node: Node, clock: PlayClock,
         sim.close()
 
 
-__all__ = ["JsonLines", "PlayClock", "node_transport", "run_node", "setup_json_logging"]
+__all__ = ["ARM_PHASE", "HISTORY", "BuiltNode", "JsonLines", "PaceStats", "PlayClock",
+           "node_transport", "paced_recording", "run_node", "run_periodic",
+           "setup_json_logging"]

@@ -294,7 +294,7 @@ def _drive(cfg: CellConfig, scene: Scene, perception: PerceptionNode, safety: Sa
     return Summary(
         frames=frames,
         skeleton_rate_hz=round(skeletons / play_s, 6) if play_s > 0 else 0.0,
-        latency_ms=percentiles_ms(controller.counters.latency_s),
+        latency_ms=percentiles_ms(list(controller.counters.latency_s)),
         violations=st.violations,
         min_separation_m=round(st.min_separation_m, 6) if math.isfinite(st.min_separation_m)
         else math.inf,
@@ -313,8 +313,8 @@ def _drive(cfg: CellConfig, scene: Scene, perception: PerceptionNode, safety: Sa
                 controller.counters.clock_jumps},
         decisions={
             "time_scale": quantiles(st.time_scale, (10, 50, 90)),
-            "perceived_gap_m": quantiles(controller.counters.gaps_m, (1, 50)),
-            "hitbox_speed_bound_m_s": quantiles(safety.speed_bounds, (50, 99)),
+            "perceived_gap_m": quantiles(list(controller.counters.gaps_m), (1, 50)),
+            "hitbox_speed_bound_m_s": quantiles(list(safety.speed_bounds), (50, 99)),
             "unmeasured_share": round(float(np.mean(safety.unmeasured_share)), 6)
             if safety.unmeasured_share else 0.0,
             "closest_when_slowed": dict(controller.counters.closest.most_common()),

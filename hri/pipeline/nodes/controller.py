@@ -107,18 +107,26 @@ class ControllerCounters:
     """Cycles per watchdog state, hitbox sets refused as older than the current one, jumps.
 
     latency_s: for each perception result, its camera stamp to the first period that used it.
+    The per-sample series keep the newest ``history`` samples (None: all, for a replay's
+    summary); a daemon runs for days, and a list growing at 100 Hz is a leak.
     """
 
+    history: int | None = None
     cycles: int = 0
     states: dict[str, int] = field(default_factory=lambda: dict.fromkeys(WATCHDOG_STATES, 0))
     late_dropped: int = 0
     clock_jumps: int = 0
-    latency_s: list[float] = field(default_factory=list)
-    events: list[str] = field(default_factory=list)
-    gaps_m: list[float] = field(default_factory=list)
+    latency_s: collections.deque[float] = field(init=False)
+    events: collections.deque[str] = field(init=False)
+    gaps_m: collections.deque[float] = field(init=False)
     """Per cycle with hitboxes: smallest link–hitbox surface gap of the perceived people [m]."""
     closest: collections.Counter[str] = field(default_factory=collections.Counter)
     """Per slowed or stopped cycle: the closest hitbox's region, ``(unmeasured)`` when it is."""
+
+    def __post_init__(self) -> None:
+        self.latency_s = collections.deque(maxlen=self.history)
+        self.events = collections.deque(maxlen=self.history)
+        self.gaps_m = collections.deque(maxlen=self.history)
 
 
 class ControllerNode:
@@ -126,14 +134,16 @@ class ControllerNode:
 
     release_delay_s: a hitbox set counts as arrived only from ``stamp + release_delay_s`` on
     (lock-step replay models the pipeline latency this way, so results do not depend on how
-    fast this machine is); watch: node names whose liveliness is required (empty: none).
+    fast this machine is); watch: node names whose liveliness is required (empty: none);
+    history: samples kept per counter series (None: all; live nodes keep a bounded window).
     """
 
     def __init__(self, robot: Robot, cfg: SafetyConfig, params: SafetyParams,
                  node: Node | None = None, *, release_delay_s: float = 0.0,
                  watch: tuple[str, ...] = ("perception", "safety"),
                  task_waypoints: FloatArray | None = None,
-                 on_outcome: Callable[[ControlOutcome], None] | None = None) -> None:
+                 on_outcome: Callable[[ControlOutcome], None] | None = None,
+                 history: int | None = None) -> None:
         self.robot = robot
         self.cfg = cfg
         self.params = params
@@ -142,7 +152,7 @@ class ControllerNode:
             TaskSpeedBound(robot, task_waypoints) if task_waypoints is not None
             else (lambda q: nominal_link_speed_bound(robot, q)))
         self.release_delay_s = release_delay_s
-        self.counters = ControllerCounters()
+        self.counters = ControllerCounters(history=history)
         self.on_outcome = on_outcome
         self.on_release: Callable[[float, float], None] | None = None
         """Called (perception stamp, now) when a hitbox set comes into use."""

@@ -14,7 +14,7 @@ import time
 from abc import ABC, abstractmethod
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from typing import ClassVar
+from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 from numpy.typing import NDArray
@@ -28,6 +28,9 @@ from hri.transport.session import Node, TypedPublisher
 from perception.calibration import Rig
 from perception.recording import Recording
 from perception.triangulation import triangulate
+
+if TYPE_CHECKING:
+    from perception.evaluate import RunOptions
 
 FloatArray = NDArray[np.float64]
 
@@ -65,11 +68,9 @@ class NetworkDetector(Detector):
     """The OpenPose-style network through ONNX Runtime, one pass per view."""
 
     def __init__(self, cfg: PerceptionConfig) -> None:
-        from perception.pose.backend import make_backend
-        from perception.pose.estimator import InputSize, PoseEstimator
+        from perception.evaluate import make_estimator
 
-        self._estimator = PoseEstimator(make_backend("onnx", intra_op_num_threads=cfg.threads),
-                                        InputSize(cfg.input_width, cfg.input_height))
+        self._estimator = make_estimator(run_options(cfg))
 
     def detect(self, item: SourceItem) -> dict[str, ViewKeypoints]:
         """Run the network on each view (the whole image; ROI tracking is `perception.people`'s)."""
@@ -118,22 +119,14 @@ class TrackingDetector(Detector):
     makes_skeletons = True
 
     def __init__(self, cfg: PerceptionConfig, rig: Rig, frame_rate_hz: float = 60.0) -> None:
-        from perception.people import PeopleConfig, PeoplePipeline
-        from perception.pose.backend import make_backend
-        from perception.pose.estimator import InputSize, PoseEstimator
-
-        est = PoseEstimator(make_backend("onnx", intra_op_num_threads=cfg.threads),
-                            InputSize(cfg.input_width, cfg.input_height))
-        from perception.kalman import KalmanParams
+        from perception.evaluate import make_estimators
+        from perception.people import PeoplePipeline
 
         # At a decimated rate (every n-th frame) a keypoint's updates are n frames apart;
         # its Kalman state must outlive that gap or every track restarts each frame.
         gap_s = cfg.every / max(frame_rate_hz, 1e-9)
-        self.pipeline = PeoplePipeline(rig, est, PeopleConfig(
-            image_height=0, input_width=cfg.input_width, input_height=cfg.input_height,
-            lost_s=max(0.5, 3 * gap_s),
-            kalman=KalmanParams(accel_std=cfg.kalman_accel_std,
-                                max_age_s=max(0.1, cfg.kalman_max_age_gaps * gap_s))))
+        options = run_options(cfg, frame_gap_s=gap_s)
+        self.pipeline = PeoplePipeline(rig, make_estimators(options), options.config)
         self.last: SkeletonSet | None = None
 
     def detect(self, item: SourceItem) -> dict[str, ViewKeypoints]:
@@ -150,6 +143,30 @@ class TrackingDetector(Detector):
         if result.skipped:
             raise InputDataError(f"the tracking stage skipped the frame: {result.skipped}")
         return out
+
+
+def run_options(cfg: PerceptionConfig, frame_gap_s: float | None = None) -> RunOptions:
+    """Return the perception stage's build options for a cell (on `RunOptions()` defaults).
+
+    Backend, precision, workers and every tracking default come from `perception.evaluate`
+    (what `hri bench perception` and `hri eval perception` measure); the cell sets the network
+    input, the threads per worker and, at a decimated rate (``frame_gap_s`` [s] between the
+    frames perception sees), how long tracks and keypoints outlive a gap. Frames arrive at
+    the source's scale already, so they are not resampled again (``image_height`` 0).
+    """
+    from dataclasses import replace
+
+    from perception.evaluate import RunOptions
+
+    base = RunOptions()
+    people = replace(base.config, image_height=0, input_width=cfg.input_width,
+                     input_height=cfg.input_height)
+    if frame_gap_s is not None:
+        people = replace(people, lost_s=max(people.lost_s, 3 * frame_gap_s),
+                         kalman=replace(people.kalman, accel_std=cfg.kalman_accel_std,
+                                        max_age_s=max(0.1, cfg.kalman_max_age_gaps
+                                                      * frame_gap_s)))
+    return replace(base, threads=cfg.threads, config=people)
 
 
 def make_detector(cfg: PerceptionConfig, recording: Recording | None,
@@ -227,6 +244,10 @@ class PerceptionNode:
         self.detector = detector
         self.counters = PerceptionCounters()
         self.observers: list[FrameObserver] = []
+        self.on_taken: Callable[[float], None] | None = None
+        """Called with the frame's stamp when a step starts on it (benchmarks)."""
+        self.on_published: Callable[[float], None] | None = None
+        """Called with the frame's stamp right after its set is published (benchmarks)."""
         self._clock = clock
         self._max_gap_s = max_gap_s
         self._alpha = velocity_alpha
@@ -282,6 +303,8 @@ class PerceptionNode:
         ``max_gap_s`` ago is not found, publishes nothing (downstream, perception then ages and
         the controller brakes) rather than an empty set, which would mean "nobody is here".
         """
+        if self.on_taken is not None:
+            self.on_taken(item.frame.stamp_s)
         t0 = self._clock()
         self.counters.frames += 1
         failed = False
@@ -303,7 +326,8 @@ class PerceptionNode:
                 one = None if failed else self._skeleton(item, kps)
             except InputDataError as exc:
                 self.counters.failures += 1
-                self.counters.notes.append(f"frame {item.frame.frame_index}: {exc}")
+                if len(self.counters.notes) < 100:
+                    self.counters.notes.append(f"frame {item.frame.frame_index}: {exc}")
                 one = None
             made = () if one is None else (one,)
         skel = made[0] if made else None
@@ -322,6 +346,8 @@ class PerceptionNode:
                           skeletons=made)
         if self._pub is not None and not withhold:
             self._pub.publish(out)
+            if self.on_published is not None:
+                self.on_published(out.stamp_s)
         result = PerceptionResult(out, kps, t1 - t0, t2 - t1)
         for obs in self.observers:
             obs(item, result)

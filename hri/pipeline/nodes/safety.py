@@ -6,6 +6,7 @@ around the arm) is published at a lower rate for the recorder and for tools.
 
 from __future__ import annotations
 
+import collections
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -52,10 +53,15 @@ class MapGrid:
 
 
 class SafetyNode:
-    """Turns each received skeleton set into hitboxes (and every n-th into a heat-map)."""
+    """Turns each received skeleton set into hitboxes (and every n-th into a heat-map).
+
+    history: samples kept per statistics series (None: all, for a replay's summary; a live
+    node keeps a bounded window).
+    """
 
     def __init__(self, cfg: SafetyConfig, params: SafetyParams, robot: Robot,
-                 node: Node | None = None, model: HitboxModel | None = None) -> None:
+                 node: Node | None = None, model: HitboxModel | None = None, *,
+                 history: int | None = None) -> None:
         self.cfg = cfg
         self.params = params
         self.robot = robot
@@ -63,9 +69,9 @@ class SafetyNode:
             velocity_sigma=cfg.velocity_sigma)
         self.grid = MapGrid.around(robot, cfg.map_voxel_m)
         self.processed = 0
-        self.speed_bounds: list[float] = []
+        self.speed_bounds: collections.deque[float] = collections.deque(maxlen=history)
         """Per set: the fastest measured hitbox's speed bound max(|v0|, |v1|) + k·sigma [m/s]."""
-        self.unmeasured_share: list[float] = []
+        self.unmeasured_share: collections.deque[float] = collections.deque(maxlen=history)
         """Per set: the share of hitboxes without measured endpoints (ISO speed, grown radius)."""
         self.on_processed: Callable[[float], None] | None = None
         """Called with the perception stamp once a set's hitboxes are published."""
