@@ -13,9 +13,13 @@ Three kinds of violation (issue 5), each counted once per episode (its onset):
   of a perfectly informed controller of this cell). Hands and torso may be approached at their
   contact speed; head and face never.
 
-"Moving" means the arm's own point speed exceeds `MOVING_SPEED`; a person walking into an arm at
-rest is not the robot's violation. Contacts are judged at onset because after it the kinematic
-person pushes the simulated arm, which no controller commands.
+One "arm moving" rule for the scenario suite and the pipeline's simulation node: the arm moves
+when a link's fastest axis point, at the plant's actual joint state (`arm_link_speeds`: MuJoCo's
+q and q̇ through the arm's kinematics), is faster than `MOVING_SPEED` (`arm_moving`); a person
+walking into an arm at rest is not the robot's violation. Both run the arm with `ARM_MOTION`
+("prescribed": the plant follows the controller's joint model exactly and the kinematic people
+cannot shove it, so its actual velocity is the commanded one and never motion a person
+imposed). Contacts are judged at onset: what follows is the same contact.
 """
 
 from __future__ import annotations
@@ -26,6 +30,8 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
+from control.kinematics import link_segments
+from control.robot import Robot
 from control.safety.hitboxes import (
     HAND_EXTRAPOLATION,
     L_HAND_TIP,
@@ -37,6 +43,7 @@ from control.safety.hitboxes import (
     BodyDimensions,
     HitboxArrays,
 )
+from control.safety.limits import link_speeds
 from control.safety.pairs import SafetyParams, closing_model, pair_geometry
 from control.safety.separation import protective_separation
 from control.scenarios.people import PersonMotion
@@ -48,6 +55,27 @@ ViolationKind = Literal["contact-speed", "head-contact", "separation"]
 MOVING_SPEED = 1e-3
 """Arm point speed [m/s] above which the arm counts as moving."""
 NO_CONTACT_REGIONS = (int(BodyRegion.HEAD), int(BodyRegion.FACE), int(BodyRegion.EYES))
+ARM_MOTION: Literal["prescribed"] = "prescribed"
+"""`control.sim.Simulation` arm mode of every oracle-judged run (module docstring)."""
+SPEED_PROBE_S = 1e-4
+"""Time step [s] of the linearised link-speed probe (the kinematics are smooth)."""
+
+
+def arm_link_speeds(robot: Robot, q: FloatArray, qd: FloatArray,
+                    segments: FloatArray | None = None) -> FloatArray:
+    """Speed [m/s] of each link's fastest axis point at joint state (q, q̇), shape (dof,).
+
+    The plant's actual motion: q, q̇ as MuJoCo reports them; the segments at q and at
+    q + q̇·dt for a small dt (`SPEED_PROBE_S`), as `limits.link_speeds`. segments:
+    `link_segments(robot, q)` when already computed.
+    """
+    at = link_segments(robot, q) if segments is None else segments
+    return link_speeds(at, link_segments(robot, q + qd * SPEED_PROBE_S), SPEED_PROBE_S)
+
+
+def arm_moving(link_speed: FloatArray | float) -> bool:
+    """Return True when any link speed [m/s] exceeds `MOVING_SPEED` (the one "moving" rule)."""
+    return bool(np.max(link_speed) > MOVING_SPEED)
 
 
 @dataclass(frozen=True)
@@ -173,7 +201,7 @@ class Oracle:
         if not len(hb):
             self._in_deficit.clear()
             return
-        if float(link_speed.max()) <= MOVING_SPEED:
+        if not arm_moving(link_speed):
             self._in_deficit.clear()
             if geometry is not None:
                 self.min_separation = min(self.min_separation, float(geometry[0].min()))
@@ -192,13 +220,17 @@ class Oracle:
 
     def check_contacts(self, t: float, contacts: list[tuple[int, int, float, float]],
                        regions: NDArray[np.int64]) -> None:
-        """Judge contact onsets: (link, hitbox index, arm point speed, relative speed) each."""
+        """Judge contact onsets: (link, hitbox index, link speed, relative speed) each.
+
+        link speed: that link's `arm_link_speeds` entry [m/s]; relative speed: the contact's
+        approach (normal) speed [m/s].
+        """
         now: set[tuple[int, int]] = set()
         table = self.params.regions
         for link, hb, arm_speed, rel_speed in contacts:
             key = (link, hb)
             now.add(key)
-            if key in self._in_contact or arm_speed <= MOVING_SPEED:
+            if key in self._in_contact or not arm_moving(arm_speed):
                 continue
             reg = int(regions[hb])
             name = BodyRegion(reg).name

@@ -42,7 +42,15 @@ from control.kinematics import link_segments
 from control.safety.hitboxes import HitboxArrays
 from control.safety.limits import RULE_NAMES
 from control.safety.pairs import SafetyParams, pair_geometry
-from control.scenarios.oracle import Oracle, TrueCapsules, Violation, true_capsules
+from control.scenarios.oracle import (
+    ARM_MOTION,
+    Oracle,
+    TrueCapsules,
+    Violation,
+    arm_link_speeds,
+    arm_moving,
+    true_capsules,
+)
 from control.scenarios.people import PERSON_KINDS, PersonKind, PersonMotion, generate
 from control.scenarios.perception_model import (
     Observation,
@@ -64,7 +72,8 @@ HUMAN_SPEED_BOUND = 3.0
 MAX_MARGIN = 0.2
 """Bound [m] on C + Z_d + Z_r + the largest region clearance (0.13 with the defaults)."""
 KP, KD = 400.0, 40.0
-"""Tracking gains [1/s², 1/s] pulling the plant back onto the model's path after a push."""
+"""Tracking gains [1/s², 1/s] holding the plant on the model's path (the arm is prescribed,
+`oracle.ARM_MOTION`: they only absorb rounding and the ≤ 1e-4 σ step at an arrival)."""
 
 _MIX: dict[SuiteName, tuple[tuple[PersonKind, float], ...]] = {
     "standard": (("recorded", 0.15), ("walker", 0.2), ("reacher", 0.3), ("leaner", 0.2),
@@ -223,7 +232,7 @@ def run_scenario(spec: ScenarioSpec, controller: str, config: RunConfig | None =
     live = False
     gap_hist = np.full(n_cycles, np.inf)
     with Simulation(robot, people_capsules=max(h, 1), timestep=T / 2, control_period=T,
-                    floor=False) as sim:
+                    floor=False, arm_motion=ARM_MOTION) as sim:
         sim.reset(task.waypoints[0])
         for i in range(n_cycles):
             t = i * T
@@ -263,13 +272,13 @@ def run_scenario(spec: ScenarioSpec, controller: str, config: RunConfig | None =
                 continue
             t1 = t + T
             j = min(i + 1, truth.p0.shape[0] - 1)
-            # The arm's own motion is its commanded one: a kinematic person pushes the
-            # simulated arm, and a person pushing an arm at rest is not the robot's violation.
+            # The arm's own motion: the plant's actual joint state (`oracle.arm_link_speeds`;
+            # prescribed, so people cannot shove it).
             q = sim.q
             seg = link_segments(robot, q)
             bound = gap_lower_bound(seg, radii, mids[j], halves[j], truth.radius)
             gap_hist[i] = bound
-            v_link = prof.at(state.sigma) * state.sigma_dot  # zero after an arrival (reset)
+            v_link = arm_link_speeds(robot, q, sim.qd, seg)
             v_max = float(v_link.max())
             # Largest S_p any pair can need now: T_s,i = v_i/a_i ≤ 4σ̇/B_σ (human_aware), the
             # person and the link close at most at HUMAN_SPEED_BOUND and v_max until then.
@@ -301,7 +310,7 @@ def run_scenario(spec: ScenarioSpec, controller: str, config: RunConfig | None =
                 live = False
                 oracle.check_contacts(t1, [], truth.region)
             if g_min < s_max:
-                if v_max > 1e-3:
+                if arm_moving(v_link):
                     _, a_link = stop_decels(prof, state, pl, T)
                     oracle.check_separation(t1, seg, radii, v_link, a_link, hb_true, geometry)
                 else:

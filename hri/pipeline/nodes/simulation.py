@@ -33,9 +33,8 @@ from control.joint import JointLimits, brake_accel, integrate
 from control.multi import ControllerParams, GapCache, cycle, synchronised
 from control.robot import Robot
 from control.safety.hitboxes import HitboxArrays
-from control.safety.limits import link_speeds
 from control.safety.pairs import pair_geometry
-from control.scenarios.oracle import Oracle
+from control.scenarios.oracle import ARM_MOTION, Oracle, arm_link_speeds
 from control.sim import Simulation
 from hri.messages import ArmState, SpeedCommand
 from hri.pipeline.config import ControllerConfig
@@ -91,7 +90,7 @@ class SimulationNode:
         self.n_sub = round(cfg.period_s / self.sub_period)
         self.sim = Simulation(robot, people_capsules=people_capsules,
                               timestep=cfg.physics_step_s, control_period=self.sub_period,
-                              arm_motion="prescribed")  # module doc: people cannot shove it
+                              arm_motion=ARM_MOTION)  # module doc: people cannot shove it
         self.sim.reset(q=task.start)
         self.params = ControllerParams.for_robot(robot, cfg.period_s, mode="parallel",
                                                  brake_fraction=cfg.brake_fraction)
@@ -190,14 +189,20 @@ class SimulationNode:
             geometry = pair_geometry(links, self.robot.radii, truth)
             gap = float(geometry[0].min())
             st.min_separation_m = min(st.min_separation_m, gap)
-            if self.oracle is not None and self._prev_links is not None:
-                speed = link_speeds(self._prev_links, links, T)
+            if self.oracle is not None:
+                # The oracle's one "moving" rule: the plant's actual link speeds.
+                speed = arm_link_speeds(self.robot, self.sim.q, self.sim.qd)
                 self.oracle.check_separation(now_s + T, links, self.robot.radii, speed,
                                              np.full(len(speed), self.oracle.params.stop_decel),
                                              truth, geometry)
                 st.oracle = dict(collections.Counter(v.kind for v in self.oracle.violations))
             self._prev_links = links
             hits = [c for c in self.sim.contacts() if c.other == "person"]
+            if self.oracle is not None:
+                self.oracle.check_contacts(
+                    now_s + T, [(c.link, c.other_index, float(speed[c.link]),
+                                 max(c.approach_speed, 0.0)) for c in hits], truth.region)
+                st.oracle = dict(collections.Counter(v.kind for v in self.oracle.violations))
             if hits:
                 st.contact_cycles += 1
                 # The arm's own speed into the person: v_arm·n = v_rel·n + v_person·n.
