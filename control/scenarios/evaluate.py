@@ -3,16 +3,22 @@
 `hri eval safety --suite standard --scenarios N --seed S --controllers hri,ssm-classic,
 fixed-zones,unguarded --json FILE [--workers 2]`. Per controller: scenarios with a violation
 (MuJoCo contacts and ground-truth S_p, `control.scenarios.oracle`), minimum separation, task
-cycles relative to `unguarded`, time spent stopped. Perception figures are overridable.
+cycles relative to `unguarded`, time spent stopped. The controller sees people through the
+measured perception profile (`perception_profile.DEFAULT_PROFILE`, `--perception-profile FILE`)
+or, with `--perception-profile none`, the parametric model whose figures the other perception
+options set.
 """
 
 from __future__ import annotations
 
 import argparse
 import time
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from hri.errors import ConfigError
+
+if TYPE_CHECKING:
+    from control.scenarios.perception_profile import PerceptionProfile
 
 DEFAULT_CONTROLLERS = "hri,ssm-classic,fixed-zones,unguarded"
 
@@ -26,6 +32,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help=f"comma-separated rules (default {DEFAULT_CONTROLLERS})")
     parser.add_argument("--duration", type=float, default=12.0, help="scenario length [s]")
     parser.add_argument("--workers", type=int, default=1, help="worker processes")
+    parser.add_argument("--perception-profile", default="default",
+                        help="measured perception profile JSON (tools/perception_profile.py); "
+                             "'default': the committed one; 'none': the parametric model below")
     parser.add_argument("--latency-ms", type=float, default=60.0, help="perception latency")
     parser.add_argument("--jitter-ms", type=float, default=10.0, help="latency s.d.")
     parser.add_argument("--noise-mm", type=float, default=20.0,
@@ -34,6 +43,15 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--dropout-rate", type=float, default=0.1,
                         help="dropouts per second (each --dropout-ms long)")
     parser.add_argument("--dropout-ms", type=float, default=200.0, help="dropout length")
+
+
+def _profile(name: str) -> PerceptionProfile | None:
+    """Return the profile --perception-profile names ('none': None; 'default': committed)."""
+    from control.scenarios.perception_profile import DEFAULT_PROFILE, load_profile
+
+    if name == "none":
+        return None
+    return load_profile(DEFAULT_PROFILE if name == "default" else name)
 
 
 def run(args: argparse.Namespace) -> dict[str, Any]:
@@ -50,7 +68,8 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
                                   latency_jitter_s=args.jitter_ms / 1e3,
                                   keypoint_sigma=args.noise_mm / 1e3, miss_prob=args.miss,
                                   dropout_rate_hz=args.dropout_rate,
-                                  dropout_s=args.dropout_ms / 1e3)
+                                  dropout_s=args.dropout_ms / 1e3,
+                                  profile=_profile(args.perception_profile))
     config = RunConfig(perception=perception)
     specs = make_specs(args.suite, args.scenarios, args.seed, args.duration)
     started = time.perf_counter()
@@ -62,12 +81,7 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
         "scenarios": args.scenarios,
         "duration_s": args.duration,
         "controllers": aggregate(results, controllers),
-        "perception": {"latency_s": perception.latency_s,
-                       "latency_jitter_s": perception.latency_jitter_s,
-                       "keypoint_sigma_m": perception.keypoint_sigma,
-                       "miss_prob": perception.miss_prob,
-                       "dropout_rate_hz": perception.dropout_rate_hz,
-                       "dropout_s": perception.dropout_s},
+        "perception": perception.summary(),
         "control_period_s": config.control_period_s,
         "decision_period_s": config.decision_period_s,
         "workers": args.workers,

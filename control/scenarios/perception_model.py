@@ -12,6 +12,12 @@ MPJPE of ~30–40 mm — truncated at 3.5σ in norm and reported as that covaria
 inflation k·σ with k = 3.5 covers it; velocity noise σ = 0.05 m/s (a Kalman-smoothed estimate)
 truncated at 0.1 m/s; 5% missed frames; dropouts of 200 ms at 0.1 per second; 2% of single
 keypoints invalid. Helper J's `hri bench perception` measures the real figures.
+
+With a measured `PerceptionProfile` (`perception_profile`, the suite's default) the keypoint
+errors, missed keypoints, latency, missed frames and dropouts come from the profile instead:
+whole runs of the real pipeline's error vectors per person, its missed joints, log-normal
+latency through its p50/p99; each keypoint reports the profile's per-keypoint bound as k·σ.
+The velocity error keeps the parametric model (the eval measures positions only).
 """
 
 from __future__ import annotations
@@ -23,6 +29,11 @@ from numpy.typing import NDArray
 
 from control.safety.hitboxes import HitboxArrays, HitboxModel
 from control.scenarios.people import PersonMotion
+from control.scenarios.perception_profile import (
+    PerceptionProfile,
+    sample_errors,
+    sample_latencies,
+)
 from hri.errors import ConfigError
 from hri.messages import N_KEYPOINTS, Skeleton3D
 
@@ -46,6 +57,7 @@ class PerceptionParams:
     keypoint_miss_prob: float = 0.02
     dropout_rate_hz: float = 0.1
     dropout_s: float = 0.2
+    profile: PerceptionProfile | None = None
 
     def __post_init__(self) -> None:
         for name in ("rate_hz", "latency_max_s", "noise_bound_sigmas"):
@@ -62,6 +74,18 @@ class PerceptionParams:
         if not self.latency_min_s <= self.latency_max_s:
             raise ConfigError(f"latency_min_s {self.latency_min_s} exceeds latency_max_s "
                               f"{self.latency_max_s}")
+
+    def summary(self) -> dict[str, object]:
+        """JSON-ready description of the model in use (the suite's result file)."""
+        if self.profile is not None:
+            return self.profile.summary() | {"velocity_sigma_mps": self.velocity_sigma,
+                                             "velocity_bound_mps": self.velocity_bound,
+                                             "k_sigma": self.noise_bound_sigmas}
+        return {"mode": "parametric", "latency_s": self.latency_s,
+                "latency_jitter_s": self.latency_jitter_s,
+                "keypoint_sigma_m": self.keypoint_sigma, "miss_prob": self.miss_prob,
+                "keypoint_miss_prob": self.keypoint_miss_prob,
+                "dropout_rate_hz": self.dropout_rate_hz, "dropout_s": self.dropout_s}
 
     def hitbox_model(self) -> HitboxModel:
         """Return the hitbox model matched to this noise.
@@ -97,33 +121,50 @@ def observe(people: list[PersonMotion], params: PerceptionParams, rng: np.random
             duration_s: float) -> tuple[Observation, ...]:
     """All frames the controller will receive over [0, duration_s], sorted by delivery time."""
     model = params.hitbox_model()
+    prof = params.profile
     frame_dt = 1.0 / params.rate_hz
     n_frames = int(duration_s * params.rate_hz) + 1
-    # Dropouts: a Poisson process of starts, each blanking dropout_s.
-    n_drop = rng.poisson(params.dropout_rate_hz * duration_s)
+    drop_rate = prof.dropout_rate_hz if prof is not None else params.dropout_rate_hz
+    drop_len = prof.dropout_s if prof is not None else params.dropout_s
+    miss_prob = prof.miss_prob if prof is not None else params.miss_prob
+    # Dropouts: a Poisson process of starts, each blanking drop_len.
+    n_drop = rng.poisson(drop_rate * duration_s)
     drop_starts = rng.uniform(0.0, duration_s, n_drop)
-    cov = np.tile(np.eye(3) * params.keypoint_sigma ** 2, (N_KEYPOINTS, 1, 1))
+    if prof is None:
+        cov = np.tile(np.eye(3) * params.keypoint_sigma ** 2, (N_KEYPOINTS, 1, 1))
+        latencies = np.clip(rng.normal(params.latency_s, params.latency_jitter_s, n_frames),
+                            params.latency_min_s, params.latency_max_s)
+        errors: list[FloatArray] = []
+    else:
+        sig = prof.bound_m / params.noise_bound_sigmas
+        cov = np.eye(3)[None] * (sig * sig)[:, None, None]
+        latencies = sample_latencies(prof, rng, n_frames)
+        errors = [sample_errors(prof, rng, n_frames, params.rate_hz) for _ in people]
+    missed_frames = rng.random(n_frames) < miss_prob
     out: list[Observation] = []
     for f in range(n_frames):
         stamp = f * frame_dt
-        latency = float(np.clip(rng.normal(params.latency_s, params.latency_jitter_s),
-                                params.latency_min_s, params.latency_max_s))
-        missed = rng.random() < params.miss_prob
-        in_drop = bool(np.any((stamp >= drop_starts) & (stamp < drop_starts + params.dropout_s)))
+        latency = float(latencies[f])
+        in_drop = bool(np.any((stamp >= drop_starts) & (stamp < drop_starts + drop_len)))
         skeletons: list[Skeleton3D] = []
-        for person in people:
+        for p, person in enumerate(people):
             i = person.index(stamp)
-            kp = person.keypoints[i] + _bounded_noise(
-                rng, (N_KEYPOINTS, 3), params.keypoint_sigma,
-                params.noise_bound_sigmas * params.keypoint_sigma)
+            if prof is None:
+                kp = person.keypoints[i] + _bounded_noise(
+                    rng, (N_KEYPOINTS, 3), params.keypoint_sigma,
+                    params.noise_bound_sigmas * params.keypoint_sigma)
+                valid = rng.random(N_KEYPOINTS) >= params.keypoint_miss_prob
+            else:
+                e = errors[p][f]
+                valid = np.isfinite(e).all(axis=1)
+                kp = person.keypoints[i] + np.where(valid[:, None], e, 0.0)
             vel = person.velocity[i] + _bounded_noise(
                 rng, (N_KEYPOINTS, 3), params.velocity_sigma, params.velocity_bound)
-            valid = rng.random(N_KEYPOINTS) >= params.keypoint_miss_prob
             kp = np.where(valid[:, None], kp, 0.0)
             skeletons.append(Skeleton3D(track_id=person.track_id, stamp_s=stamp, frame_index=f,
                                         keypoints=kp, covariance=cov.copy(), velocity=vel,
                                         confidence=valid.astype(np.float64), valid=valid))
-        if missed or in_drop:
+        if missed_frames[f] or in_drop:
             continue
         out.append(Observation(deliver_s=stamp + latency, stamp_s=stamp, frame_index=f,
                                hitboxes=model.from_skeletons(skeletons, stamp),

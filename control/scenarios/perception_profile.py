@@ -1,0 +1,291 @@
+"""A measured perception profile: the real pipeline's error samples and timing, for the suite.
+
+The suite's perception model (`perception_model`) can draw its errors from measurements instead
+of a Gaussian: `build_profile` turns a `hri eval perception` JSON (per-frame error vectors of
+12 COCO joints against the recording's reference skeleton) and optionally a `hri bench e2e` JSON
+(latency p50/p99, frames that reached the arm) into a small JSON profile; `load_profile` reads
+it back and `sample_errors` / `sample_latencies` draw from it.
+
+Rules (stated, since the measurement does not give them):
+- unmapped COCO-18 keypoints take the error of the nearest measured joint: neck and nose the
+  mean of the two shoulders' errors (a missing shoulder makes them missing), each eye and ear
+  its own side's shoulder;
+- temporal correlation is kept by drawing whole runs of consecutive measured frames
+  (`run_s` long), stepping through the 60 Hz samples at the suite's frame rate; a run starts
+  at a uniformly drawn frame and the next run is drawn independently;
+- a null (joint not valid in the pipeline) is a missed keypoint in the suite;
+- the reported keypoint uncertainty is per keypoint: the `coverage` quantile of that joint's
+  error norm, divided by the hitbox model's k; errors beyond it stay in the samples (the oracle
+  judges what they do);
+- latency is log-normal through the measured p50 and p99 of the perception stage (perception +
+  safety stages of the e2e bench), clipped to [latency_min_s, latency_max_s]; frames that
+  never reached the arm in the bench are the missed-frame probability; dropouts are not in
+  either measurement and keep the parametric model's figures (named in the profile).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hri.errors import InputDataError
+from hri.messages import KEYPOINT_NAMES, N_KEYPOINTS
+
+FloatArray = NDArray[np.float64]
+
+SCHEMA = "hri.perception-profile/1"
+DEFAULT_PROFILE = Path(__file__).resolve().with_name("perception_profile.json")
+"""The committed profile (`tools/perception_profile.py` regenerates it)."""
+SOURCE_RATE_HZ = 60.0
+"""Frame rate of the recording the eval scores (Pose2Sim Balancing: 60 fps)."""
+Z99 = 2.3263478740408408
+"""Standard normal 99th percentile (log-normal fit through p50 and p99)."""
+
+_SIDE_SHOULDER = {"r_eye": "r_shoulder", "r_ear": "r_shoulder",
+                  "l_eye": "l_shoulder", "l_ear": "l_shoulder"}
+_MEAN_OF_SHOULDERS = ("nose", "neck")
+
+
+def map_to_coco18(frames: list[list[list[float] | None]], joints: list[str]) -> FloatArray:
+    """Error vectors of the measured joints → (F, 18, 3) [same unit], NaN where missing.
+
+    frames: per frame, per joint in `joints`, [dx, dy, dz] or None. The unmapped keypoints
+    follow the module docstring's rule.
+    """
+    unknown = [j for j in joints if j not in KEYPOINT_NAMES]
+    if unknown:
+        raise InputDataError(f"error vectors name unknown joints {unknown}; accepted: COCO-18 "
+                             f"names {', '.join(KEYPOINT_NAMES)}")
+    for need in ("r_shoulder", "l_shoulder"):
+        if need not in joints:
+            raise InputDataError(f"error vectors need the joint {need!r} (head keypoints take "
+                                 f"the shoulders' errors); got {joints}")
+    out = np.full((len(frames), N_KEYPOINTS, 3), np.nan)
+    for f, row in enumerate(frames):
+        if len(row) != len(joints):
+            raise InputDataError(f"error frame {f} has {len(row)} entries, expected "
+                                 f"{len(joints)} (one per joint)")
+        for j, v in zip(joints, row, strict=True):
+            if v is not None:
+                if len(v) != 3:
+                    raise InputDataError(f"error frame {f} joint {j}: expected [dx, dy, dz], "
+                                         f"got {v}")
+                out[f, KEYPOINT_NAMES.index(j)] = v
+    idx = {n: i for i, n in enumerate(KEYPOINT_NAMES)}
+    rs, ls = out[:, idx["r_shoulder"]], out[:, idx["l_shoulder"]]
+    for name in _MEAN_OF_SHOULDERS:
+        if name not in joints:
+            out[:, idx[name]] = 0.5 * (rs + ls)  # NaN if either is missing
+    for name, side in _SIDE_SHOULDER.items():
+        if name not in joints:
+            out[:, idx[name]] = out[:, idx[side]]
+    return out
+
+
+def _lognormal_sigma(p50: float, p99: float) -> float:
+    return max(math.log(max(p99, p50) / p50), 0.0) / Z99
+
+
+def build_profile(eval_result: Mapping[str, Any], e2e_result: Mapping[str, Any] | None, *,
+                  provenance: Mapping[str, Any], coverage: float = 0.95,
+                  remove_bias: bool = False, run_s: float = 0.25,
+                  dropout_rate_hz: float = 0.1, dropout_s: float = 0.2) -> dict[str, Any]:
+    """Return the profile JSON from an eval (and optionally an e2e bench) result.
+
+    coverage: quantile of each keypoint's error norm reported as its k·σ; remove_bias: subtract
+    each joint's mean error (the OpenPose-vs-marker definition offset) before sampling.
+    """
+    ev = eval_result.get("error_vectors_mm")
+    if not isinstance(ev, Mapping) or "joints" not in ev or "frames" not in ev:
+        raise InputDataError("the eval JSON has no error_vectors_mm {joints, frames}: write it "
+                             "with `hri eval perception --views cam01,cam04 --json FILE`")
+    if not 0.5 <= coverage <= 1.0:
+        raise InputDataError(f"coverage must lie in [0.5, 1], got {coverage}")
+    err = map_to_coco18(list(ev["frames"]), list(ev["joints"])) * 1e-3
+    if err.shape[0] < 2:
+        raise InputDataError(f"need at least 2 scored frames of error vectors, got "
+                             f"{err.shape[0]}")
+    if remove_bias:
+        with np.errstate(invalid="ignore"):
+            err = err - np.nanmean(err, axis=0, keepdims=True)
+    norm = np.linalg.norm(err, axis=2)
+    bound = np.array([float(np.nanquantile(norm[:, k], coverage))
+                      if np.isfinite(norm[:, k]).any() else 0.0 for k in range(N_KEYPOINTS)])
+    frames_total = int(eval_result.get("frames", err.shape[0]))
+    latency: dict[str, Any]
+    if e2e_result is not None:
+        stages = e2e_result.get("stages_ms", {})
+        try:
+            p50 = sum(float(stages[s]["p50"]) for s in ("perception", "safety")) * 1e-3
+            p99 = sum(float(stages[s]["p99"]) for s in ("perception", "safety")) * 1e-3
+            n_in = int(e2e_result["frames_in"])
+            n_out = int(e2e_result["latency_ms"]["n"])
+        except (KeyError, TypeError, ValueError) as exc:
+            raise InputDataError(f"the e2e JSON lacks stages_ms.perception/safety p50/p99, "
+                                 f"frames_in or latency_ms.n: {exc}") from exc
+        miss = max(0.0, 1.0 - n_out / max(n_in, 1))
+        latency = {"source": "hri bench e2e: stages perception + safety",
+                   "rate_hz": float(e2e_result.get("input_hz", 30.0))}
+    else:
+        rate = float(eval_result.get("rate_hz") or 30.0)
+        p50, p99 = 1.0 / rate, 2.0 / rate
+        miss = 0.05
+        latency = {"source": "hri eval perception rate only (1 and 2 frame times)",
+                   "rate_hz": 30.0}
+    latency |= {"p50_s": p50, "p99_s": p99, "log_sigma": _lognormal_sigma(p50, p99),
+                "min_s": 0.5 * p50, "max_s": 1.0}
+    miss = max(miss, 1.0 - int(eval_result.get("subject_found_frames", frames_total))
+               / max(frames_total, 1))
+    return {
+        "schema": SCHEMA,
+        "provenance": dict(provenance),
+        "source_rate_hz": SOURCE_RATE_HZ,
+        "run_s": run_s,
+        "coverage": coverage,
+        "bias_removed": remove_bias,
+        "keypoints": list(KEYPOINT_NAMES),
+        "bound_m": [round(float(b), 4) for b in bound],
+        "missed_keypoint_rate": [round(float(x), 4) for x in np.isnan(norm).mean(axis=0)],
+        "error_mm_median": float(np.nanmedian(norm)) * 1e3,
+        "error_mm_p90": float(np.nanquantile(norm, 0.9)) * 1e3,
+        "latency": latency,
+        "miss_prob": round(float(miss), 4),
+        "dropouts": {"rate_hz": dropout_rate_hz, "duration_s": dropout_s,
+                     "source": "not measured: the parametric model's figures"},
+        # (F, 18, 3) [mm], whole millimetres (the eval rounds to 0.01 mm; 1 mm is far below
+        # the errors' spread), null where the keypoint is missing.
+        "error_frames_mm": [[None if not np.isfinite(v).all() else [round(float(x) * 1e3)
+                                                                     for x in v]
+                             for v in fr] for fr in err],
+    }
+
+
+@dataclass(frozen=True)
+class PerceptionProfile:
+    """A loaded profile (SI units); equal and hashed by its content digest only.
+
+    errors: (F, 18, 3) [m] per measured frame, NaN where missing; bound_m: (18,) the reported
+    k·σ per keypoint; source_rate_hz: the samples' rate; run_s: length of a drawn run [s];
+    latency_*: log-normal median [s], log s.d., clip [s]; miss_prob; dropout rate [1/s] and
+    length [s]; path: where it was read.
+    """
+
+    digest: str
+    errors: FloatArray = field(compare=False, repr=False)
+    bound_m: FloatArray = field(compare=False, repr=False)
+    source_rate_hz: float = field(compare=False)
+    run_s: float = field(compare=False)
+    latency_median_s: float = field(compare=False)
+    latency_log_sigma: float = field(compare=False)
+    latency_min_s: float = field(compare=False)
+    latency_max_s: float = field(compare=False)
+    miss_prob: float = field(compare=False)
+    dropout_rate_hz: float = field(compare=False)
+    dropout_s: float = field(compare=False)
+    path: str = field(compare=False, default="")
+    provenance: Mapping[str, Any] = field(compare=False, default_factory=dict, repr=False)
+
+    def summary(self) -> dict[str, Any]:
+        """JSON-ready description (for the suite's result file)."""
+        return {"mode": "profile", "path": self.path, "sha256": self.digest,
+                "frames": int(self.errors.shape[0]), "run_s": self.run_s,
+                "latency_median_s": self.latency_median_s,
+                "latency_log_sigma": self.latency_log_sigma,
+                "latency_clip_s": [self.latency_min_s, self.latency_max_s],
+                "miss_prob": self.miss_prob, "dropout_rate_hz": self.dropout_rate_hz,
+                "dropout_s": self.dropout_s, "provenance": dict(self.provenance)}
+
+
+def profile_from_json(data: Mapping[str, Any], path: str = "", digest: str = ""
+                      ) -> PerceptionProfile:
+    """Build a `PerceptionProfile` from the profile JSON (as `build_profile` writes it)."""
+    if data.get("schema") != SCHEMA:
+        raise InputDataError(f"perception profile {path or '<data>'}: schema "
+                             f"{data.get('schema')!r}, accepted {SCHEMA!r}")
+    try:
+        frames = data["error_frames_mm"]
+        err = np.array([[v if v is not None else [np.nan] * 3 for v in fr] for fr in frames],
+                       dtype=np.float64) * 1e-3
+        bound = np.asarray(data["bound_m"], dtype=np.float64)
+        lat = data["latency"]
+        drop = data["dropouts"]
+        prof = PerceptionProfile(
+            digest=digest or hashlib.sha256(json.dumps(data, sort_keys=True).encode())
+            .hexdigest(), errors=err, bound_m=bound,
+            source_rate_hz=float(data["source_rate_hz"]), run_s=float(data["run_s"]),
+            latency_median_s=float(lat["p50_s"]), latency_log_sigma=float(lat["log_sigma"]),
+            latency_min_s=float(lat["min_s"]), latency_max_s=float(lat["max_s"]),
+            miss_prob=float(data["miss_prob"]), dropout_rate_hz=float(drop["rate_hz"]),
+            dropout_s=float(drop["duration_s"]), path=path,
+            provenance=dict(data.get("provenance", {})))
+    except (KeyError, TypeError, ValueError) as exc:
+        raise InputDataError(f"perception profile {path or '<data>'} is malformed: {exc!r}; "
+                             f"regenerate it with tools/perception_profile.py") from exc
+    if err.ndim != 3 or err.shape[1:] != (N_KEYPOINTS, 3) or err.shape[0] < 2:
+        raise InputDataError(f"perception profile {path or '<data>'}: error_frames_mm must be "
+                             f"F ≥ 2 frames of {N_KEYPOINTS} [dx, dy, dz] or null, got shape "
+                             f"{err.shape}")
+    if bound.shape != (N_KEYPOINTS,) or not np.all(bound >= 0.0):
+        raise InputDataError(f"perception profile {path or '<data>'}: bound_m must be "
+                             f"{N_KEYPOINTS} values >= 0")
+    if not (prof.source_rate_hz > 0 and prof.run_s > 0 and prof.latency_median_s > 0
+            and 0 <= prof.latency_min_s <= prof.latency_max_s and 0 <= prof.miss_prob < 1
+            and prof.dropout_rate_hz >= 0 and prof.dropout_s >= 0
+            and prof.latency_log_sigma >= 0):
+        raise InputDataError(f"perception profile {path or '<data>'}: rates, run length and "
+                             f"latency must be > 0, clip ordered, miss_prob in [0, 1)")
+    return prof
+
+
+def load_profile(path: str | Path = DEFAULT_PROFILE) -> PerceptionProfile:
+    """Read a profile JSON file."""
+    p = Path(path)
+    try:
+        raw = p.read_bytes()
+    except OSError as exc:
+        raise InputDataError(f"cannot read perception profile {p}: {exc.strerror}; make one "
+                             f"with tools/perception_profile.py") from exc
+    try:
+        data = json.loads(raw)
+    except json.JSONDecodeError as exc:
+        raise InputDataError(f"perception profile {p} is not JSON: {exc}") from exc
+    return profile_from_json(data, str(p), hashlib.sha256(raw).hexdigest())
+
+
+def sample_errors(profile: PerceptionProfile, rng: np.random.Generator, n_frames: int,
+                  rate_hz: float) -> FloatArray:
+    """Draw (n_frames, 18, 3) keypoint errors [m] (NaN: missed) for frames at rate_hz.
+
+    Whole runs of consecutive measured frames, stepped at the suite's frame period (module
+    docstring); F measured frames at `source_rate_hz`.
+    """
+    f_src = profile.errors.shape[0]
+    step = profile.source_rate_hz / rate_hz
+    run = max(1, int(round(profile.run_s * rate_hz)))
+    span = min((run - 1) * step, f_src - 1)  # source frames one run covers
+    run = min(run, int(span / step) + 1) if step > 0 else run
+    out = np.empty((n_frames, N_KEYPOINTS, 3))
+    k = 0
+    while k < n_frames:
+        start = rng.uniform(0.0, f_src - 1 - span)
+        idx = np.minimum(np.round(start + step * np.arange(run)).astype(np.int64), f_src - 1)
+        m = min(run, n_frames - k)
+        out[k:k + m] = profile.errors[idx[:m]]
+        k += m
+    return out
+
+
+def sample_latencies(profile: PerceptionProfile, rng: np.random.Generator, n: int
+                     ) -> FloatArray:
+    """Draw n perception latencies [s] (log-normal through p50/p99, clipped)."""
+    x = profile.latency_median_s * np.exp(profile.latency_log_sigma * rng.standard_normal(n))
+    out: FloatArray = np.clip(x, profile.latency_min_s, profile.latency_max_s)
+    return out
