@@ -90,3 +90,28 @@ def test_true_capsules_follow_the_people() -> None:
     # Hitbox 4 (trunk core) runs neck → mid-hip; it moves with the body.
     np.testing.assert_allclose(caps.p0[:, 4], person.keypoints[:, 1])
     np.testing.assert_allclose(caps.v0[:, 4], person.velocity[:, 1])
+
+
+def test_arm_motion_is_judged_from_the_plants_actual_joint_state() -> None:
+    # One rule for the suite and the pipeline: MuJoCo's q, q̇ through the kinematics.
+    from control.scenarios.oracle import ARM_MOTION, MOVING_SPEED, arm_link_speeds, arm_moving
+
+    task = pick_place_task()
+    robot = task.robot
+    dq = task.waypoints[1] - task.waypoints[0]
+    with Simulation(robot, people_capsules=1, timestep=0.002, control_period=0.004,
+                    floor=False, arm_motion=ARM_MOTION) as sim:
+        sim.reset(task.waypoints[0])
+        assert not arm_moving(arm_link_speeds(robot, sim.q, sim.qd))
+        for _ in range(20):
+            sim.step(0.5 * dq)  # accelerate along the first segment
+        q, qd = sim.q, sim.qd
+        speeds = arm_link_speeds(robot, q, qd)
+        # Against a finite difference of the links over a short real step of the plant.
+        before = link_segments(robot, q)
+        sim.step(np.zeros_like(q))
+        after = link_segments(robot, sim.q)
+        moved = np.linalg.norm(after - before, axis=2).max(axis=1) / 0.004
+        np.testing.assert_allclose(speeds, moved, rtol=0.02, atol=1e-4)
+    assert arm_moving(speeds) and speeds.max() > 5 * MOVING_SPEED
+    assert not arm_moving(np.full(7, MOVING_SPEED)) and arm_moving(np.array([2 * MOVING_SPEED]))

@@ -125,3 +125,110 @@ def test_pick_and_place_waypoints_put_the_tool_on_the_table_points() -> None:
     task = pick_place_task()
     for q, p in zip(task.waypoints, task.tool_points, strict=True):
         assert np.linalg.norm(tool_pose(task.robot, q)[:3, 3] - p) < 1e-4
+
+
+# ---- measured perception profile ------------------------------------------------------------
+
+from control.scenarios.perception_profile import (  # noqa: E402
+    DEFAULT_PROFILE,
+    build_profile,
+    load_profile,
+    map_to_coco18,
+    profile_from_json,
+    sample_errors,
+    sample_latencies,
+)
+from hri.messages import KEYPOINT_NAMES  # noqa: E402
+
+EVAL_JOINTS = ["r_shoulder", "l_shoulder", "r_elbow", "l_elbow", "r_wrist", "l_wrist", "r_hip",
+               "l_hip", "r_knee", "l_knee", "r_ankle", "l_ankle"]
+
+
+def _eval_json(n: int = 40) -> dict[str, object]:
+    # Frame f, joint j: error (f, j, 1000·j) mm; joint 4 (r_wrist) missing on even frames.
+    frames = [[None if (j == 4 and f % 2 == 0) else [float(f), float(j), 1000.0 * j]
+               for j in range(12)] for f in range(n)]
+    return {"frames": n, "subject_found_frames": n, "rate_hz": 20.0,
+            "error_vectors_mm": {"joints": EVAL_JOINTS, "frames": frames}}
+
+
+E2E = {"frames_in": 100, "input_hz": 30.0, "latency_ms": {"n": 90, "p50": 1.0, "p99": 2.0},
+       "stages_ms": {"perception": {"p50": 100.0, "p99": 180.0},
+                     "safety": {"p50": 5.0, "p99": 20.0}}}
+
+
+def test_unmapped_keypoints_take_the_nearest_measured_joints_error() -> None:
+    ev = _eval_json(3)["error_vectors_mm"]
+    assert isinstance(ev, dict)
+    rows = [list(r) for r in ev["frames"]]
+    rows[1][1] = None  # l_shoulder missing in frame 1
+    err = map_to_coco18(rows, EVAL_JOINTS)
+    k = {n: i for i, n in enumerate(KEYPOINT_NAMES)}
+    np.testing.assert_allclose(err[0, k["r_eye"]], err[0, k["r_shoulder"]])
+    np.testing.assert_allclose(err[0, k["l_ear"]], err[0, k["l_shoulder"]])
+    np.testing.assert_allclose(err[2, k["nose"]],
+                               0.5 * (err[2, k["r_shoulder"]] + err[2, k["l_shoulder"]]))
+    assert np.isnan(err[1, k["neck"]]).all() and np.isnan(err[1, k["l_eye"]]).all()
+    assert np.isfinite(err[1, k["r_ear"]]).all()
+    with pytest.raises(InputDataError, match="unknown joints"):
+        map_to_coco18([[None]], ["pelvis"])
+
+
+def test_profile_is_built_from_the_measurements_and_read_back(tmp_path: object) -> None:
+    prof_json = build_profile(_eval_json(), E2E, provenance={"command": "test"})
+    k = {n: i for i, n in enumerate(KEYPOINT_NAMES)}
+    # r_wrist missing in half of the frames; the latency from perception + safety stages.
+    assert prof_json["missed_keypoint_rate"][k["r_wrist"]] == pytest.approx(0.5)
+    lat = prof_json["latency"]
+    assert lat["p50_s"] == pytest.approx(0.105) and lat["p99_s"] == pytest.approx(0.2)
+    assert prof_json["miss_prob"] == pytest.approx(0.1)
+    # Bound: the 95% quantile of the error norm [m] of each joint.
+    norms = np.linalg.norm(map_to_coco18(
+        _eval_json()["error_vectors_mm"]["frames"], EVAL_JOINTS), axis=2) * 1e-3  # type: ignore[index]
+    assert prof_json["bound_m"][k["l_ankle"]] == pytest.approx(
+        np.nanquantile(norms[:, k["l_ankle"]], 0.95), abs=1e-4)
+    import json
+    from pathlib import Path
+
+    path = Path(str(tmp_path)) / "p.json"
+    path.write_text(json.dumps(prof_json))
+    prof = load_profile(path)
+    assert prof.errors.shape == (40, 18, 3) and prof == load_profile(path)
+    assert np.isnan(prof.errors[0, k["r_wrist"]]).all()
+    assert prof.errors[3, k["r_elbow"]] == pytest.approx([0.003, 0.002, 2.0])
+    with pytest.raises(InputDataError, match="schema"):
+        profile_from_json(prof_json | {"schema": "x"})
+    with pytest.raises(InputDataError, match="error_vectors_mm"):
+        build_profile({"frames": 1}, None, provenance={})
+
+
+def test_sampled_errors_are_whole_runs_of_consecutive_measured_frames() -> None:
+    prof = profile_from_json(build_profile(_eval_json(), None, provenance={}))
+    draws = sample_errors(prof, np.random.default_rng(1), 200, 30.0)
+    src = np.rint(draws[:, 2, 0] * 1e3).astype(int)  # r_shoulder dx = source frame index
+    steps = np.diff(src)
+    run = int(round(prof.run_s * 30.0))
+    # Within a run the 60 Hz samples advance 2 per 30 Hz frame; runs start anew.
+    assert np.all((steps == 2) | (np.arange(1, 200) % run == 0))
+    assert len(set(src[::run])) > 10
+    lat = sample_latencies(prof, np.random.default_rng(2), 4000)
+    assert lat.min() >= prof.latency_min_s and lat.max() <= prof.latency_max_s
+
+
+def test_perception_from_the_profile_carries_its_errors_and_bounds() -> None:
+    prof = load_profile(DEFAULT_PROFILE)
+    person = generate("worker", np.random.default_rng(0), 2.0, DT)
+    params = PerceptionParams(profile=prof)
+    obs = observe([person], params, np.random.default_rng(3), 2.0)
+    assert obs and all(o.deliver_s - o.stamp_s >= prof.latency_min_s - 1e-12 for o in obs)
+    flat = prof.errors.reshape(len(prof.errors), -1)
+    sig = prof.bound_m / params.noise_bound_sigmas
+    for o in obs[:20]:
+        sk = o.skeletons[0]
+        truth = person.keypoints[person.index(o.stamp_s)]
+        err = np.where(sk.valid[:, None], sk.keypoints - truth, np.nan).reshape(-1)
+        # Every perceived frame's error is one measured frame's (missing joints invalid).
+        hit = np.all(np.isclose(flat, err[None], atol=1e-9) | np.isnan(err)[None], axis=1)
+        assert hit.any()
+        np.testing.assert_allclose(np.sqrt(sk.covariance[:, 0, 0]), sig)
+    assert PerceptionParams(profile=prof).summary()["mode"] == "profile"
