@@ -1,73 +1,231 @@
-"""Soak: replay the bundled recording looped for a long time, sampling memory and latency.
+"""Soak: the live daemon on the looped recording for a long time, memory and latency sampled.
 
-Not a test (it runs for tens of minutes). Runs lock-step replays back to back (each
-``--chunk-frames`` source frames of the bouncing recording, through every node over zenoh on
-loopback) until ``--minutes`` have passed, and after each chunk records the process's resident
-memory (``/proc/self/status`` VmRSS) and the chunk's wall-clock latency. Reports the growth of
-memory between the first and last quarter of the run after two warm-up chunks, which should
-stay within noise.
+Not a test (it runs for tens of minutes). It runs the cell as `hri run` does — one process per
+node under the `Supervisor` (restarts with backoff), on a loopback hub, the bundled recording
+looped (``bounce``) at its recorded speed — and watches it from outside, as a zenoh peer:
 
-    .venv/bin/python tools/soak.py --minutes 30 --json soak.json
+- memory: every ``--sample-s`` the resident set (``/proc/PID/status`` VmRSS) of each node
+  process;
+- latency: each new `SpeedCommand` carries the camera stamp of the perception it was decided
+  on; stamp → command received here, on the shared play clock (the arm applies it within
+  ``live.ARM_PHASE``·T after that);
+- liveliness: node tokens lost, and the supervisor's restarts.
+
+Per window (``--window-s``) it reports RSS per node and latency p50/p99. After the warm-up
+windows (imports, network and allocator pools settle) it fits, per node, RSS = a + b·t by least
+squares and reports the slope b [MiB/min] with its standard error and the noise (residual std);
+growth over the run "beyond noise" means b·duration > 3·noise and b > 3·se. The same fit is
+made of the windows' latency p99. The JSON is rewritten after every window, so an interrupted
+soak still leaves its data. It stops by itself after ``--minutes`` (or on SIGINT/SIGTERM).
+
+    nice -n 10 .venv/bin/python tools/soak.py --minutes 30 --json results/soak-30min.json
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
+import platform
+import threading
 import time
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
+WARMUP_WINDOWS = 2
 
-def rss_mb() -> float:
-    """Resident set size of this process [MiB] (Linux)."""
-    for line in Path("/proc/self/status").read_text().splitlines():
-        if line.startswith("VmRSS:"):
-            return int(line.split()[1]) / 1024.0
-    return float("nan")
+
+def rss_mib(pid: int) -> float:
+    """Resident set size of a process [MiB] (Linux); NaN when it is gone."""
+    try:
+        for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1]) / 1024.0
+    except OSError:
+        pass
+    return math.nan
+
+
+def trend(t_min: np.ndarray, y: np.ndarray) -> dict[str, Any]:
+    """Least-squares line y = a + b·t: slope b per minute, its standard error, residual noise.
+
+    t_min: (N,) times [min]; y: (N,) values. NaN samples are left out; fewer than 3 give NaNs.
+    """
+    ok = np.isfinite(y)
+    t, v = t_min[ok], y[ok]
+    if len(t) < 3 or float(np.ptp(t)) == 0.0:
+        return {"n": int(len(t)), "slope_per_min": math.nan, "slope_se": math.nan,
+                "noise": math.nan, "growth_over_run": math.nan, "beyond_noise": False}
+    A = np.stack([np.ones_like(t), t], axis=1)
+    coef, *_ = np.linalg.lstsq(A, v, rcond=None)
+    resid = v - A @ coef
+    dof = len(t) - 2
+    noise = float(np.sqrt(resid @ resid / dof))
+    se = noise / float(np.sqrt(np.sum((t - t.mean()) ** 2)))
+    slope = float(coef[1])
+    growth = slope * float(np.ptp(t))
+    return {"n": int(len(t)), "slope_per_min": slope, "slope_se": se, "noise": noise,
+            "growth_over_run": growth,
+            "beyond_noise": bool(growth > 3.0 * noise and slope > 3.0 * se)}
+
+
+def _pct(values: list[float], q: float) -> float:
+    return float(np.percentile(values, q)) if values else math.nan
 
 
 def main() -> int:
-    """Run the soak and print/write its JSON report."""
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    """Run the soak and write/print its JSON report."""
+    parser = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
     parser.add_argument("--minutes", type=float, default=30.0)
-    parser.add_argument("--chunk-frames", type=int, default=1200)
-    parser.add_argument("--detector", default="keypoints2d",
-                        choices=("people", "network", "keypoints2d"))
+    parser.add_argument("--window-s", type=float, default=60.0, help="report window [s]")
+    parser.add_argument("--sample-s", type=float, default=5.0, help="RSS sampling period [s]")
+    parser.add_argument("--config", type=Path, default=None, metavar="CELL.toml",
+                        help="cell configuration (default: built-in defaults)")
     parser.add_argument("--json", type=Path, default=None)
     args = parser.parse_args()
     os.environ.setdefault("RERUN_ANALYTICS", "0")
-    from hri.pipeline.config import CellConfig
-    from hri.pipeline.replay import run_replay
+    from hri.messages import SpeedCommand
+    from hri.pipeline.config import CellConfig, load_cell_config
+    from hri.pipeline.live import PlayClock
+    from hri.pipeline.supervisor import Supervisor, install_stop_handlers
+    from hri.transport.config import free_port, loopback_hub, loopback_peer
+    from hri.transport.health import HealthWatcher
+    from hri.transport.keys import Topic
+    from hri.transport.session import Node
+    from perception.recording import open_recording
 
-    cfg = CellConfig()
-    cfg = replace(cfg, perception=replace(cfg.perception, detector=args.detector))
-    end = time.monotonic() + 60.0 * args.minutes
-    samples = []
-    while time.monotonic() < end:
-        s = run_replay(cfg, max_frames=args.chunk_frames)
-        samples.append({"t_s": round(time.monotonic() - end + 60.0 * args.minutes, 1),
-                        "rss_mb": round(rss_mb(), 1),
-                        "e2e_p99_ms": s.wallclock["e2e_latency_ms"]["p99"],
-                        "violations": s.violations})
-        print(json.dumps(samples[-1]), flush=True)
-    # The first chunks warm up (imports, MuJoCo and ONNX sessions, allocator pools): RSS climbs
-    # and then holds; growth is judged on what follows.
-    rss = np.array([x["rss_mb"] for x in samples])[min(2, max(len(samples) - 1, 0)):]
-    q = max(1, len(rss) // 4)
-    report = {"chunks": len(samples), "minutes": args.minutes,
-              "rss_first_quarter_mb": float(rss[:q].mean()),
-              "rss_last_quarter_mb": float(rss[-q:].mean()),
-              "rss_growth_mb": float(rss[-q:].mean() - rss[:q].mean()),
-              "violations": int(sum(x["violations"] for x in samples)), "samples": samples}
-    text = json.dumps(report, indent=2)
+    cfg = load_cell_config(args.config) if args.config is not None else CellConfig()
+    port = free_port()
+    hub = loopback_hub(port, cfg.transport.cell)
+    cfg = replace(cfg, transport=replace(cfg.transport, listen=hub.listen, connect=()))
+    start_s = open_recording(cfg.source.path).info.start_s
+    stop = threading.Event()
+    install_stop_handlers(stop)
+    sup = Supervisor(cfg, args.config.resolve() if args.config is not None else None)
+    sup.open_hub(hub)
+    clock = PlayClock(sup.origin, start_s)
+    lock = threading.Lock()
+    window_lat: list[float] = []
+    last_stamp = [-math.inf]
+    commands = [0]
+
+    def on_command(cmd: SpeedCommand) -> None:
+        now = clock.now()
+        with lock:
+            commands[0] += 1
+            # A new stamp is a new perception result in use (before the first one the
+            # controller stamps its brake commands with the time: warm-up windows only).
+            if cmd.stamp_s > last_stamp[0]:
+                window_lat.append(now - cmd.stamp_s)
+                last_stamp[0] = cmd.stamp_s
+
+    report: dict[str, Any] = {
+        "minutes": args.minutes, "window_s": args.window_s, "sample_s": args.sample_s,
+        "nodes": list(sup.children), "detector": cfg.perception.detector,
+        "views": list(cfg.perception.views) or "all", "perception_every": cfg.perception.every,
+        "source_loop": cfg.source.loop, "cpu_count": os.cpu_count(),
+        "python": platform.python_version(), "niceness": os.nice(0),
+        "latency_note": "camera stamp -> SpeedCommand received by this observer (play clock); "
+                        "the arm applies it within 0.4 T after",
+        "windows": [], "rss_samples": [],
+    }
+    t0 = time.monotonic()
+    end = t0 + 60.0 * args.minutes
+    with Node(loopback_peer(port, cfg.transport.cell), "soak") as watcher_node:
+        sub = watcher_node.subscriber(Topic.COMMAND, callback=on_command)
+        health = HealthWatcher(watcher_node)
+        lost: dict[str, int] = {}
+        seen_alive: set[str] = set()
+        sup.start()
+        next_sample = t0
+        next_window = t0 + args.window_s
+        rss_window: dict[str, list[float]] = {n: [] for n in sup.children}
+        try:
+            while not stop.is_set() and sup.failed is None and time.monotonic() < end:
+                sup.poll()
+                now = time.monotonic()
+                alive = health.alive()
+                for n in sup.children:
+                    if n in alive:
+                        seen_alive.add(n)
+                    elif n in seen_alive:
+                        seen_alive.discard(n)
+                        lost[n] = lost.get(n, 0) + 1
+                if now >= next_sample:
+                    sample = {"t_s": round(now - t0, 1)}
+                    for n, child in sup.children.items():
+                        pid = child.pid
+                        mib = rss_mib(pid) if pid is not None else math.nan
+                        sample[n] = round(mib, 2)
+                        rss_window[n].append(mib)
+                    report["rss_samples"].append(sample)
+                    next_sample += args.sample_s
+                if now >= next_window:
+                    with lock:
+                        lat, window_lat[:] = list(window_lat), []
+                        n_cmd, commands[0] = commands[0], 0
+                    report["windows"].append({
+                        "t_end_s": round(now - t0, 1),
+                        "rss_mib": {n: round(float(np.nanmean(v)), 2) if v else math.nan
+                                    for n, v in rss_window.items()},
+                        "latency_ms": {"p50": round(1e3 * _pct(lat, 50), 2),
+                                       "p99": round(1e3 * _pct(lat, 99), 2),
+                                       "n": len(lat)},
+                        "commands": n_cmd,
+                        "restarts": {n: c.exits for n, c in sup.children.items()},
+                        "liveliness_lost": dict(lost),
+                        "load_average_1min": round(os.getloadavg()[0], 2),
+                    })
+                    rss_window = {n: [] for n in sup.children}
+                    print(json.dumps(report["windows"][-1]), flush=True)
+                    _finish(report, sup, sub)
+                    if args.json is not None:
+                        args.json.write_text(json.dumps(report, indent=1) + "\n")
+                    next_window += args.window_s
+                stop.wait(0.05)
+        finally:
+            health.close()
+            sup.shutdown()
+    report["stopped_by"] = ("signal" if stop.is_set() else "failure: " + sup.failed
+                            if sup.failed is not None else "duration")
+    report["elapsed_min"] = round((time.monotonic() - t0) / 60.0, 2)
+    _finish(report, sup, None)
+    text = json.dumps(report, indent=1)
     if args.json is not None:
         args.json.write_text(text + "\n")
-    print(text)
-    return 0
+    print(json.dumps({k: v for k, v in report.items() if k not in ("windows", "rss_samples")},
+                     indent=1))
+    return 0 if sup.failed is None else 1
+
+
+def _finish(report: dict[str, Any], sup: Any, sub: Any) -> None:
+    """Fill the summary: per-node RSS trend and latency trend after the warm-up windows."""
+    windows = report["windows"]
+    if not windows:
+        return
+    t_skip = windows[min(WARMUP_WINDOWS, len(windows) - 1)]["t_end_s"] - report["window_s"]
+    samples = [s for s in report["rss_samples"] if s["t_s"] >= t_skip]
+    t = np.array([s["t_s"] / 60.0 for s in samples])
+    report["rss_trend_mib"] = {n: trend(t, np.array([s[n] for s in samples], dtype=float))
+                               for n in sup.children}
+    steady = windows[WARMUP_WINDOWS:] or windows
+    tw = np.array([w["t_end_s"] / 60.0 for w in steady])
+    report["latency_p99_trend_ms"] = trend(tw, np.array([w["latency_ms"]["p99"]
+                                                         for w in steady], dtype=float))
+    report["latency_ms_over_windows"] = {
+        "p50_median": float(np.nanmedian([w["latency_ms"]["p50"] for w in steady])),
+        "p99_median": float(np.nanmedian([w["latency_ms"]["p99"] for w in steady])),
+        "p99_max": float(np.nanmax([w["latency_ms"]["p99"] for w in steady])),
+    }
+    report["restarts"] = {n: c.exits for n, c in sup.children.items()}
+    if sub is not None:
+        st = sub.stats()
+        report["command_frames"] = {"received": st.received, "accepted": st.accepted,
+                                    "rejected": st.rejected, "overflowed": st.overflowed}
 
 
 if __name__ == "__main__":

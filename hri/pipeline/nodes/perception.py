@@ -125,7 +125,7 @@ class TrackingDetector(Detector):
         # At a decimated rate (every n-th frame) a keypoint's updates are n frames apart;
         # its Kalman state must outlive that gap or every track restarts each frame.
         gap_s = cfg.every / max(frame_rate_hz, 1e-9)
-        options = run_options(cfg, frame_gap_s=gap_s)
+        options = run_options(cfg, frame_gap_s=gap_s, n_views=len(rig.names))
         self.pipeline = PeoplePipeline(rig, make_estimators(options), options.config)
         self.last: SkeletonSet | None = None
 
@@ -145,7 +145,8 @@ class TrackingDetector(Detector):
         return out
 
 
-def run_options(cfg: PerceptionConfig, frame_gap_s: float | None = None) -> RunOptions:
+def run_options(cfg: PerceptionConfig, frame_gap_s: float | None = None,
+                n_views: int = 0) -> RunOptions:
     """Return the perception stage's build options for a cell (on `RunOptions()` defaults).
 
     Backend, precision, workers and every tracking default come from `perception.evaluate`
@@ -153,6 +154,11 @@ def run_options(cfg: PerceptionConfig, frame_gap_s: float | None = None) -> RunO
     input, the threads per worker and, at a decimated rate (``frame_gap_s`` [s] between the
     frames perception sees), how long tracks and keypoints outlive a gap. Frames arrive at
     the source's scale already, so they are not resampled again (``image_height`` 0).
+
+    Workers: at least one per view (``n_views``). The tracking stage hands a frame's network
+    passes (at most one per view) to its estimators in turn; with fewer estimators than passes
+    two pool threads can run the same estimator at once, which an OpenVINO infer request
+    refuses ("Infer Request is busy": the perception node died on the 4-view demo cell).
     """
     from dataclasses import replace
 
@@ -166,7 +172,7 @@ def run_options(cfg: PerceptionConfig, frame_gap_s: float | None = None) -> RunO
                          kalman=replace(people.kalman, accel_std=cfg.kalman_accel_std,
                                         max_age_s=max(0.1, cfg.kalman_max_age_gaps
                                                       * frame_gap_s)))
-    return replace(base, threads=cfg.threads, config=people)
+    return replace(base, threads=cfg.threads, workers=max(base.workers, n_views), config=people)
 
 
 def make_detector(cfg: PerceptionConfig, recording: Recording | None,
