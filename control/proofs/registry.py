@@ -15,8 +15,10 @@ from hri.errors import ConfigError
 # Modules whose ``obligations()`` make up the built-in table; keep in reading order.
 PROVIDERS: tuple[str, ...] = (
     "control.proofs.joint1d",
+    "control.proofs.liveness",
     "control.proofs.reflected",
     "control.proofs.relative",
+    "control.proofs.lever",
     "control.proofs.fk_box",
     "control.safety.proofs",
 )
