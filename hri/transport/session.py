@@ -165,6 +165,8 @@ class TypedSubscriber(Generic[M]):
         self._queue: collections.deque[tuple[float, M]] = collections.deque(maxlen=queue_size)
         self._filters: dict[str, SequenceFilter] = {}
         self._received = 0
+        self._handled = 0
+        """Frames fully dealt with: queued (or handed to the callback) or refused."""
         self._accepted = 0
         self._overflowed = 0
         self._callback_errors = 0
@@ -175,6 +177,8 @@ class TypedSubscriber(Generic[M]):
         with self._lock:
             self._rejected[reason] += 1
             n = self._rejected[reason]
+            self._handled += 1
+            self._ready.notify_all()
         if n <= _LOG_FIRST or n % _LOG_EVERY == 0:
             log.warning("refused frame on %s (%s, %d so far): %s", key, reason, n, text)
 
@@ -204,7 +208,8 @@ class TypedSubscriber(Generic[M]):
                 if len(self._queue) == self._queue.maxlen:
                     self._overflowed += 1
                 self._queue.append((self._clock(), typed))
-                self._ready.notify_all()
+            self._handled += 1
+            self._ready.notify_all()
         if self._callback is not None:
             try:
                 self._callback(typed)
@@ -225,6 +230,23 @@ class TypedSubscriber(Generic[M]):
                 return float("nan"), None
             t, msg = self._queue.popleft()
             return t, msg
+
+    @property
+    def handled(self) -> int:
+        """Frames received and fully dealt with (queued, or passed on, or refused)."""
+        with self._lock:
+            return self._handled
+
+    def wait_handled(self, count: int, timeout_s: float) -> bool:
+        """Wait until a message is queued or ``count`` frames were handled; False on timeout.
+
+        Frames are counted once queued or refused, so a waiter that sees the count reached
+        finds every one of them in the queue (``received`` counts a frame on arrival, before
+        it is decoded).
+        """
+        with self._ready:
+            return self._ready.wait_for(
+                lambda: bool(self._queue) or self._handled >= count, timeout=timeout_s)
 
     def try_recv(self) -> M | None:
         """Oldest queued message, or None at once."""

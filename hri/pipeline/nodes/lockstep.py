@@ -14,26 +14,24 @@ from typing import Any
 
 from hri.transport.session import TypedSubscriber
 
-_POLL_S = 0.002
-
 
 def pull(sub: TypedSubscriber[Any], sent: int, timeout_s: float,
          handle: Callable[[Any], None]) -> bool:
     """Hand every queued message to ``handle`` until ``sent`` frames were received.
 
-    Returns False when ``timeout_s`` [s] of wall time passed first (a frame was lost).
+    Returns False when ``timeout_s`` [s] of wall time passed first (a frame was lost). It
+    sleeps on the subscriber until a frame is queued or refused (no polling), and counts a
+    frame only once it is in the queue or refused, so none is left behind for the next hop.
     """
     deadline = time.monotonic() + timeout_s
     while True:
         for msg in sub.drain():
             handle(msg)
-        if sub.stats().received >= sent:
+        if sub.handled >= sent:
             for msg in sub.drain():
                 handle(msg)
             return True
         remaining = deadline - time.monotonic()
         if remaining <= 0:
             return False
-        msg = sub.recv(min(_POLL_S, remaining))
-        if msg is not None:
-            handle(msg)
+        sub.wait_handled(sent, remaining)
