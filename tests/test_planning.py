@@ -200,6 +200,47 @@ def test_lmcut_successors_outside_its_cuts_keep_the_estimate_as_a_lower_bound(
         assert lmcut(task.init) > 0 and lmcut.lowering_ops() != -1
 
 
+@needs_bench
+@settings(max_examples=10, deadline=None)
+@given(seed=st.integers(0, 10_000), which=st.sampled_from(["task01", "task04", "gripper"]),
+       exact_cut=st.booleans())
+def test_incremental_lmcut_from_a_parents_cuts_never_overestimates(seed: int, which: str,
+                                                                   exact_cut: bool) -> None:
+    # A* evaluates each state from its parent's cuts, and the parent itself was evaluated
+    # that way: follow a random walk, each step inheriting from the previous evaluation.
+    import numpy as np
+
+    folder, name = (GRIPPER, "task01") if which == "gripper" else (BLOCKS, which)
+    task = ground(*load(folder, name))
+    lmcut = LMCut(task)
+    lmcut.fast_cut = not exact_cut
+    rng = np.random.default_rng(seed)
+    s = task.init
+    lmcut(s)
+    memo = lmcut.memo()
+    inherited_ever = False
+    for _ in range(10):
+        ops = [o for o, op in enumerate(task.operators) if op.applicable(s)]
+        for o in ops:  # every successor from the same parent memo
+            t = task.operators[o].apply(s)
+            value = lmcut.evaluate_child(t, memo, o)
+            assert value <= grounded_distance(task, t), (task.describe(s), o)
+            assert (value == 0) == task.is_goal(t)
+        o = ops[int(rng.integers(len(ops)))]
+        parent_cuts = memo
+        s = task.operators[o].apply(s)
+        lmcut.evaluate_child(s, memo, o)
+        memo = lmcut.memo()
+        assert memo is not None and parent_cuts is not None
+        kept = [c for c in parent_cuts if o not in c]
+        # The inherited landmarks are reported again, disjoint from the new ones.
+        assert memo[:len(kept)] == tuple(kept)
+        flat = [x for c in memo for x in c]
+        assert len(flat) == len(set(flat))
+        inherited_ever |= bool(kept)
+    assert inherited_ever
+
+
 def test_unreachable_goal_is_reported_unsolvable(tmp_path: Path) -> None:
     domain = parse_domain_text(
         "(define (domain d) (:requirements :strips)\n (:predicates (p) (q) (r))\n"

@@ -42,6 +42,18 @@ class Heuristic(ABC):
         """
         return -1
 
+    def memo(self) -> object | None:
+        """Return what a successor's evaluation can reuse from the last one (or None)."""
+        return None
+
+    def evaluate_child(self, state: int, parent_memo: object, op: int) -> int:
+        """Estimate for state = op(parent) given the parent's `memo()`; default: from scratch.
+
+        Must return an admissible estimate when the heuristic is admissible, whatever the
+        parent was.
+        """
+        return self(state)
+
 
 class Blind(Heuristic):
     """0 on goal states, 1 elsewhere: admissible, uninformed (breadth-first with A*)."""
@@ -219,6 +231,12 @@ class LMCut(_Relaxed):
     landmark, and a valid cost partitioning (each cut operator pays 1 of its cost 1), so the
     estimate stays admissible; it is about 2% lower on blocks states but 2x cheaper, which
     halved A* time on the 9-block task. fast_cut=False gives the textbook cut.
+
+    Incremental evaluation (Pommerening & Helmert 2013, "Incremental LM-cut"): the cuts of a
+    state s that do not contain operator o are landmarks of o(s) too (a plan from o(s),
+    prefixed by o, is a plan from s and so holds an action of each; o is not one of them).
+    `evaluate_child` starts from those inherited cuts with their operators already free and
+    only cuts what remains, which skips most of the cut iterations.
     """
 
     admissible = True
@@ -227,6 +245,7 @@ class LMCut(_Relaxed):
     def __init__(self, task: StripsTask) -> None:
         super().__init__(task)
         self._lowering = -1
+        self._cuts: tuple[tuple[int, ...], ...] | None = None
         ach: list[list[int]] = [[] for _ in range(self.nf)]
         for o, adds in enumerate(self.op_add):
             for q in adds:
@@ -235,6 +254,20 @@ class LMCut(_Relaxed):
 
     def __call__(self, state: int) -> int:
         """Return the sum of the landmark cut costs until the goal's h_max is 0."""
+        return self._evaluate(state, ())
+
+    def memo(self) -> tuple[tuple[int, ...], ...] | None:
+        """Return the last evaluation's cuts (disjoint operator-id tuples); None: dead end."""
+        return self._cuts
+
+    def evaluate_child(self, state: int, parent_memo: object, op: int) -> int:
+        """Estimate for state = op(parent), starting from the parent's cuts without op."""
+        if not isinstance(parent_memo, tuple):
+            return self._evaluate(state, ())
+        return self._evaluate(state, tuple(c for c in parent_memo if op not in c))
+
+    def _evaluate(self, state: int, inherited: tuple[tuple[int, ...], ...]) -> int:
+        """LM-cut with the operators of the `inherited` landmarks already at cost 0."""
         nf = self.nf
         n_ops = len(self.op_pre)
         op_pre = self.op_pre
@@ -243,7 +276,18 @@ class LMCut(_Relaxed):
         achievers = self.achievers
         goal = self.goal
         start = self.facts_of(state)
-        free = [False] * n_ops  # cost 0 after being cut once
+        free = [False] * n_ops  # cost 0: in an inherited landmark or cut once here
+        # Zero-cost achievers per fact, for the goal-zone walk (achievers of handempty or a
+        # clear fact are dozens, of which few are free).
+        free_ach: list[list[int]] = [[] for _ in range(nf)]
+        cuts: list[tuple[int, ...]] = list(inherited)
+        lowering = 0
+        for cut_ops in inherited:
+            for o in cut_ops:
+                free[o] = True
+                lowering |= 1 << o
+                for q in op_add[o]:
+                    free_ach[q].append(o)
         # Full 0-1 pass: hmax per fact, opval (max over preconditions) and pcf per operator.
         hmax = [INF] * nf
         opval = [INF] * n_ops
@@ -251,15 +295,14 @@ class LMCut(_Relaxed):
         counter = self.pre_count.copy()
         for f in start:
             hmax[f] = 0
-        buckets: list[list[int]] = [list(start)]
+        buckets: list[list[int]] = [list(start), []]
         for o in self.no_pre:
             opval[o] = 0
+            nc = 0 if free[o] else 1
             for q in op_add[o]:
-                if hmax[q] > 1:
-                    hmax[q] = 1
-                    while len(buckets) < 2:
-                        buckets.append([])
-                    buckets[1].append(q)
+                if hmax[q] > nc:
+                    hmax[q] = nc
+                    buckets[nc].append(q)
         c = 0
         while c < len(buckets):
             bucket = buckets[c]
@@ -272,7 +315,7 @@ class LMCut(_Relaxed):
                         continue
                     opval[o] = c
                     pcf[o] = f
-                    nc = c + 1
+                    nc = c if free[o] else c + 1
                     for q in op_add[o]:
                         if nc < hmax[q]:
                             hmax[q] = nc
@@ -280,8 +323,7 @@ class LMCut(_Relaxed):
                                 buckets.append([])
                             buckets[nc].append(q)
             c += 1
-        total = 0
-        lowering = 0
+        total = len(inherited)
         while True:
             goal_cost = 0
             g_star = -1
@@ -291,11 +333,13 @@ class LMCut(_Relaxed):
                     g_star = g
             if goal_cost >= INF:
                 self._lowering = -1
+                self._cuts = None
                 return INF
             if goal_cost == 0:
                 # The cuts are disjoint landmarks of cost 1: a plan from a successor through
                 # an operator outside every cut still needs one action from each cut.
                 self._lowering = lowering
+                self._cuts = tuple(cuts)
                 return total
             # Goal zone: facts that reach g_star through zero-cost justification edges.
             zone = [False] * nf
@@ -305,12 +349,11 @@ class LMCut(_Relaxed):
             while stack:
                 q = stack.pop()
                 zone_facts.append(q)
-                for o in achievers[q]:
-                    if free[o]:
-                        f = pcf[o]
-                        if f >= 0 and not zone[f]:
-                            zone[f] = True
-                            stack.append(f)
+                for o in free_ach[q]:
+                    f = pcf[o]
+                    if f >= 0 and not zone[f]:
+                        zone[f] = True
+                        stack.append(f)
             cut: list[int] = []
             if self.fast_cut:
                 cut = list({o for q in zone_facts for o in achievers[q]
@@ -349,6 +392,7 @@ class LMCut(_Relaxed):
             if not cut:  # pragma: no cover - impossible while h_max is exact
                 raise AssertionError("LM-cut found an empty cut for a positive h_max")
             total += 1
+            cuts.append(tuple(cut))
             # Incremental h_max repair: cut operators now cost 0, so only facts reached
             # through them can get cheaper; repair in increasing cost order.
             buckets = [[] for _ in range(goal_cost + 1)]
@@ -358,12 +402,14 @@ class LMCut(_Relaxed):
                 lowering |= 1 << o
                 v = opval[o]
                 for q in op_add[o]:
+                    free_ach[q].append(o)
                     if v < hmax[q]:
                         hmax[q] = v
                         while len(buckets) <= v:
                             buckets.append([])
                         buckets[v].append(q)
-                        lowest = min(lowest, v)
+                        if v < lowest:
+                            lowest = v
             c = lowest
             while c < len(buckets):
                 for f in buckets[c]:
@@ -390,7 +436,6 @@ class LMCut(_Relaxed):
                                     buckets.append([])
                                 buckets[nc].append(q)
                 c += 1
-
 
     def lowering_ops(self) -> int:
         """Operators of the last evaluation's cuts: only they can lower the estimate."""

@@ -164,6 +164,8 @@ def astar(task: StripsTask, h: Heuristic, should_stop: Callable[[], bool] = _nev
     g_of = {task.init: 0}
     # Evaluated states: (estimate after pathmax, bitset of operators that may lower it).
     h_of = {task.init: (h0, h.lowering_ops())}
+    # What each evaluated state's estimate leaves for its successors' (LM-cut: its cuts).
+    memo_of: dict[int, object | None] = {task.init: h.memo()}
     parents: dict[int, tuple[int, int]] = {task.init: (-1, -1)}
     # (f, h, -counter, g, state); h is a lower bound until the state has been evaluated.
     heap = [(h0, h0, 0, 0, task.init)]
@@ -178,11 +180,13 @@ def astar(task: StripsTask, h: Heuristic, should_stop: Callable[[], bool] = _nev
             return SearchResult("solved", _path(parents, s), expanded, counter, evaluated)
         known = h_of.get(s)
         if known is None:
-            hs = h(s)
+            parent, op = parents[s]
+            hs = h.evaluate_child(s, memo_of[parent], op)
             evaluated += 1
             if hs >= INF:
                 h_of[s] = (INF, 0)
                 continue
+            memo_of[s] = h.memo()
             lowering = h.lowering_ops()
             if hs < hk:
                 # Pathmax: the parent's bound is still a lower bound; any successor may then
