@@ -7,7 +7,8 @@ separation from the ground truth. Every controller gets the same people and the 
 frames for a scenario (both drawn from the scenario's seed), so differences are the rules'.
 
 Timing (a budget of minutes for 200 scenarios × 4 rules on 2 cores): control period 4 ms with
-2 physics steps; the rule decides at the perception rate (30 Hz) and the joint guard runs every
+one physics step (the arm is prescribed, `oracle.ARM_MOTION`, so one step realises the
+commanded motion exactly; contacts are read once per period either way); the rule decides at the perception rate (30 Hz) and the joint guard runs every
 cycle; the people's MuJoCo capsules are placed only while a person is within `LIVE_GAP` of the
 arm (farther, no contact is possible and the capsules are parked); the separation oracle runs
 only while a person is within the largest S_p the arm's current speed can need.
@@ -231,7 +232,7 @@ def run_scenario(spec: ScenarioSpec, controller: str, config: RunConfig | None =
     stopped = 0
     live = False
     gap_hist = np.full(n_cycles, np.inf)
-    with Simulation(robot, people_capsules=max(h, 1), timestep=T / 2, control_period=T,
+    with Simulation(robot, people_capsules=max(h, 1), timestep=T, control_period=T,
                     floor=False, arm_motion=ARM_MOTION) as sim:
         sim.reset(task.waypoints[0])
         for i in range(n_cycles):
