@@ -208,14 +208,18 @@ class TypedSubscriber(Generic[M]):
                 if len(self._queue) == self._queue.maxlen:
                     self._overflowed += 1
                 self._queue.append((self._clock(), typed))
-            self._handled += 1
-            self._ready.notify_all()
+                self._handled += 1
+                self._ready.notify_all()
         if self._callback is not None:
             try:
                 self._callback(typed)
             except Exception:  # a consumer bug must not kill zenoh's thread; it is reported
                 self._callback_errors += 1
                 log.exception("subscriber callback for %s failed", key)
+            finally:
+                with self._lock:
+                    self._handled += 1
+                    self._ready.notify_all()
 
     def recv(self, timeout_s: float) -> M | None:
         """Oldest queued message, waiting up to ``timeout_s``; None when none arrived."""
@@ -233,7 +237,7 @@ class TypedSubscriber(Generic[M]):
 
     @property
     def handled(self) -> int:
-        """Frames received and fully dealt with (queued, or passed on, or refused)."""
+        """Frames received and fully dealt with (queued, or refused, or the callback returned)."""
         with self._lock:
             return self._handled
 

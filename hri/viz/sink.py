@@ -146,10 +146,12 @@ class RerunSink:
     def wait_received(self, sent: Sequence[int], timeout_s: float) -> bool:
         """Wait until each subscription has received as many frames as ``sent`` (same order)."""
         deadline = time.monotonic() + timeout_s
-        while any(sub.stats().received < n for sub, n in zip(self._subs, sent, strict=False)):
-            if time.monotonic() > deadline:
-                return False
-            time.sleep(0.005)
+        for sub, n in zip(self._subs, sent, strict=False):
+            while sub.handled < n:  # handled: the callback has logged it
+                remaining = deadline - time.monotonic()
+                if remaining <= 0:
+                    return False
+                sub.wait_handled(n, remaining)
         return True
 
     def _at(self, t_s: float) -> None:
