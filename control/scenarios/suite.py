@@ -8,10 +8,11 @@ frames for a scenario (both drawn from the scenario's seed), so differences are 
 
 Timing (a budget of minutes for 200 scenarios × 4 rules on 2 cores): control period 4 ms with
 one physics step (the arm is prescribed, `oracle.ARM_MOTION`, so one step realises the
-commanded motion exactly; contacts are read once per period either way); the rule decides at the perception rate (30 Hz) and the joint guard runs every
-cycle; the people's MuJoCo capsules are placed only while a person is within `LIVE_GAP` of the
-arm (farther, no contact is possible and the capsules are parked); the separation oracle runs
-only while a person is within the largest S_p the arm's current speed can need.
+commanded motion exactly; contacts are read once per period either way); the rule decides at
+the perception rate (30 Hz) and the joint guard runs every cycle; the people's MuJoCo capsules
+are placed only while a person is within `LIVE_GAP` of the arm (farther, no contact is possible
+and the capsules are parked); the separation oracle runs only while a person is within the
+largest S_p the arm's current speed can need.
 """
 
 from __future__ import annotations
