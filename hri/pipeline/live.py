@@ -217,19 +217,26 @@ def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
             perception = PerceptionNode(cfg.perception, scene.source.rig, det, node)
             frames: Iterator[SourceItem]
             pace: PaceStats | None = None
+            camera: CameraSource | None = None
             if cfg.source.kind == "cameras":
                 views = cfg.source.views or scene.source.views
-                frames = iter(CameraSource(cfg.source.devices, views, scene.source.rig,
-                                           stall_s=cfg.source.stall_s, clock=clock.now))
+                camera = CameraSource(cfg.source.devices, views, scene.source.rig,
+                                      stall_s=cfg.source.stall_s, clock=clock.now)
+                frames = iter(camera)
             else:
                 pace = PaceStats()
                 frames = paced_recording(scene, clock, cfg.perception.every, stop, pace)
             if on_built is not None:
                 on_built(BuiltNode(name, perception, clock, pace))
+            next_report = clock.now() + REPORT_S
             for item in frames:
                 if stop.is_set():
                     break
                 perception.step(item)
+                if clock.now() >= next_report:
+                    _report_perception(perception, pace, camera)
+                    next_report += REPORT_S
+            _report_perception(perception, pace, camera)
         elif name == "safety":
             safety = SafetyNode(cfg.safety, params, scene.robot, node, history=HISTORY)
             if on_built is not None:
@@ -259,6 +266,24 @@ def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
             sink.close()
         log.info("node stopped", extra={"node": name})
     return 0
+
+
+REPORT_S = 10.0
+"""A live perception node logs its counters this often [s]: nothing it drops goes unreported."""
+
+
+def _report_perception(perception: PerceptionNode, pace: PaceStats | None,
+                       camera: CameraSource | None) -> None:
+    c = perception.counters
+    extra: dict[str, Any] = {"node": "perception", "frames": c.frames,
+                             "skeletons": c.skeletons, "no_subject": c.no_subject,
+                             "failures": c.failures, "withheld": c.withheld}
+    if pace is not None:
+        extra.update(dropped_stale=pace.dropped_stale, unreadable=pace.unreadable)
+    if camera is not None:
+        extra.update(camera_incomplete=camera.report.skipped,
+                     stalled_views=list(camera.report.stalled_views))
+    log.info("perception counters", extra=extra)
 
 
 class _PlayLoopClock:
