@@ -128,3 +128,26 @@ def test_the_tracking_stage_gets_an_estimator_per_view_on_the_benchmarked_defaul
     assert opts.config.image_height == 0  # frames come at the source's scale already
     assert opts.config.kalman.max_age_s == pytest.approx(
         PerceptionConfig().kalman_max_age_gaps * 0.1)
+
+
+def test_hitboxes_go_out_before_the_heat_map_is_built() -> None:
+    from control.safety.hitboxes import HitboxArrays
+    from hri.messages import SafetyMap, SkeletonSet
+    from hri.pipeline.nodes.safety import SafetyNode
+
+    events: list[str] = []
+
+    class Watched(SafetyNode):
+        def heatmap(self, hb: HitboxArrays) -> SafetyMap:
+            events.append("heat-map")
+            return super().heatmap(hb)
+
+    cfg = SafetyConfig()
+    node = Watched(cfg, safety_params(cfg, 0.01), get_robot("panda"))
+    node.on_processed = lambda _stamp: events.append("hitboxes")
+    for k in range(cfg.map_every + 1):
+        _, heat = node.process(SkeletonSet(stamp_s=1.0 + k, frame_index=k,
+                                           skeletons=(_person(1.0 + k),)))
+        assert (heat is not None) == (k % cfg.map_every == 0)
+    assert events[:2] == ["hitboxes", "heat-map"]
+    assert events.count("heat-map") == 2 and events.count("hitboxes") == cfg.map_every + 1

@@ -93,15 +93,17 @@ class SafetyNode:
             bound = implied_speed_bound(hb.v0, hb.v1, hb.speed_sigma)[hb.measured]
             self.speed_bounds.append(float(bound.max()) if bound.size else math.nan)
             self.unmeasured_share.append(float(np.mean(~hb.measured)))
-        heat: SafetyMap | None = None
-        if self.processed % self.cfg.map_every == 0:
-            heat = self.heatmap(hb)
+        due = self.processed % self.cfg.map_every == 0
         self.processed += 1
         if self._pub_hb is not None:
             for out in (self.link_faults(msg) if self.link_faults is not None else [msg]):
                 self._pub_hb.publish(out)
         if self.on_processed is not None:
             self.on_processed(skeletons.stamp_s)
+        # The heat-map (~15 ms of CPU) is for the recorder and tools, never on the path to the
+        # controller: it is built after the hitboxes went out (built before, it held every
+        # n-th set back by its build time: the safety stage's p99 in `hri bench e2e`).
+        heat = self.heatmap(hb) if due else None
         if heat is not None and self._pub_map is not None:
             self._pub_map.publish(heat)
         return msg, heat
