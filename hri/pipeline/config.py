@@ -146,7 +146,9 @@ class PerceptionConfig:
 
     views: the views used (empty: all of the source's); every: run on every n-th source frame
     (the rest are dropped: the network's rate);
-    input_width/height: network input box [px]; threads: ONNX Runtime intra-op threads.
+    input_width/height: network input box [px]; threads: network threads per pose worker
+    (the backend, its precision and the workers — at least one per view — are
+    `perception.evaluate.RunOptions()` defaults, what `hri bench perception` measures).
 
     kalman_accel_std: the ``people`` stage's Kalman process noise, the std of a keypoint's
     white acceleration [m/s²] (``perception.kalman.KalmanParams.accel_std``). With 30–50 mm
