@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import queue
 import threading
 import time
 from dataclasses import replace
@@ -159,7 +160,12 @@ def _run_processes(args: argparse.Namespace) -> dict[str, Any]:
             procs.append(proc)
         try:
             for _ in names:
-                ready.get(timeout=120.0)
+                try:
+                    ready.get(timeout=120.0)
+                except queue.Empty:
+                    dead = {p.name: p.exitcode for p in procs if not p.is_alive()}
+                    return {"ok": False, "error": "a node did not come up within 120 s",
+                            "exited": dead}
             time.sleep(args.warmup_s)
             t0 = time.perf_counter()
             measuring.set()
@@ -167,7 +173,11 @@ def _run_processes(args: argparse.Namespace) -> dict[str, Any]:
             measuring.clear()
             wall_s = time.perf_counter() - t0
             done.set()
-            got = [out.get(timeout=60.0) for _ in names]
+            try:
+                got = [out.get(timeout=60.0) for _ in names]
+            except queue.Empty:
+                dead = {p.name: p.exitcode for p in procs if not p.is_alive()}
+                return {"ok": False, "error": "a node sent no results (died?)", "exited": dead}
         finally:
             done.set()
             for proc in procs:
