@@ -311,6 +311,10 @@ def _report(args: argparse.Namespace, marks: Marks, delivered: int, dropped: int
         "perception_rate_hz": delivered / wall_s if wall_s > 0 else 0.0,
         "skeletons_published": len(marks["perceived"]),
         "cpu_cores_used": cores,
+        # CPU time per frame hardly depends on the other processes of a shared machine (wall
+        # time does): the figure to set beside `hri bench perception`'s cpu_ms_per_frame
+        "perception_cpu_ms_per_frame": 1e3 * cores["perception"] * wall_s / delivered
+        if "perception" in cores and delivered else None,
         "load_average_1min": os.getloadavg()[0], "cpu_count": os.cpu_count(),
         "mode": args.mode, "input_hz": input_hz, "views": list(cfg.perception.views),
         "detector": args.detector, "threads_per_worker": cfg.perception.threads,
