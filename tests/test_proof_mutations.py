@@ -9,7 +9,7 @@ import pytest
 import z3
 
 from control import model
-from control.proofs import fk_box, joint1d, mutate, reflected, relative
+from control.proofs import fk_box, joint1d, lever, liveness, mutate, reflected, relative
 from control.proofs.obligation import Obligation, TermTransform, discharge
 
 
@@ -138,3 +138,66 @@ def test_brake_harder_fails_for_a_weaker_brake() -> None:
         return v["a"] <= -v["B"] / 2
     assert discharge(joint1d.BRAKE_HARDER).result == "proved"
     assert_real_counterexample(joint1d.BRAKE_HARDER.mutated("choice", weaker, "half-brake"))
+
+
+def _scaled_lever(factor: int) -> TermTransform:
+    """The real lever arms may exceed the guard's R_k by `factor` (a broken lever-arm bound)."""
+    def transform(_t: Any, v: Mapping[str, Any]) -> Any:
+        return z3.And(*[z3.And(v[f"L{k}"] >= 0, v[f"L{k}"] <= factor * v[f"R{k}"])
+                        for k in range(1, lever.N_JOINTS + 1)])
+    return transform
+
+
+def test_breaking_the_lever_arm_bound_is_caught() -> None:
+    ob = lever.LEVER_REDUCTION
+    assert_real_counterexample(ob.mutated("lever", _scaled_lever(2), "lever-x2"))
+    # The geometric steps: a longer lever than R, an axis that is not a unit vector.
+    def long_lever(_t: Any, v: Mapping[str, Any]) -> Any:
+        return z3.And(v["W2"] >= 0, v["W2"] <= 4 * v["R"] * v["R"], v["R"] >= 0)
+    assert_real_counterexample(lever.LEVER_POINT_SPEED.mutated("lever", long_lever, "long"))
+    def long_axis(_t: Any, v: Mapping[str, Any]) -> Any:
+        return v["Z2"] == 4
+    assert_real_counterexample(lever.LEVER_POINT_SPEED.mutated("unit-axis", long_axis, "axis"))
+    def no_cs(_t: Any, _v: Mapping[str, Any]) -> Any:
+        return z3.BoolVal(True)
+    assert_real_counterexample(lever.LEVER_TRIANGLE.mutated("cauchy-schwarz", no_cs, "no-cs"))
+
+
+def test_reduction_mutants_on_the_effective_brake_and_the_cycle() -> None:
+    # Claiming a stronger effective brake than c_end²/stop (e.g. the strongest joint's).
+    def stronger(_t: Any, v: Mapping[str, Any]) -> Any:
+        c_end = sum(v[f"R{k}"] * (v[f"s{k}"] + lever.speed_up_part(v[f"alpha{k}"]) * v["T"])
+                    for k in range(1, lever.N_JOINTS + 1))
+        return z3.And(v["B_close"] > 0, c_end * c_end > 0,
+                      v["B_close"] >= 2 * v["B1"], v["B_close"] >= 2 * v["B2"])
+    assert_real_counterexample(lever.LEVER_REDUCTION.mutated("effective-brake", stronger,
+                                                             "strong-brake"))
+    def double_brake(_t: Any, v: Mapping[str, Any]) -> Any:
+        E = v["C"] + v["A_close"] * v["T"]
+        return z3.And(E > 0, v["B_close"] * v["S"] == 2 * E * E)
+    assert_real_counterexample(lever.LEVER_AGGREGATE.mutated("effective-brake", double_brake,
+                                                             "double"))
+    def longer(_t: Any, v: Mapping[str, Any]) -> Any:
+        return z3.And(v["t"] >= 0, v["t"] <= 2 * v["T"])
+    assert_real_counterexample(lever.LEVER_JOINT_REACH.mutated("time", longer, "longer-cycle"))
+
+
+def test_ranking_mutants() -> None:
+    # Without the v0 term in ε a brake to rest from a low speed advances less than ε.
+    def no_v0(_t: Any, v: Mapping[str, Any]) -> Any:
+        e = v["eps"]
+        return z3.And(e > 0, e <= v["e1"], 4 * e <= v["w"] * v["T"] ** 2,
+                      2 * e <= v["b"] * v["T"] ** 2)
+    assert_real_counterexample(liveness.RANKING_BRAKE.mutated("eps", no_v0, "no-v0"))
+    # A controller that may pick any admissible a (not near-maximal) can creep: a = 0.
+    def any_admissible(_t: Any, v: Mapping[str, Any]) -> Any:
+        th, om, thf, a, B, T = v["theta"], v["omega"], v["theta_f"], v["a"], v["B"], v["T"]
+        return z3.And(a >= 0, a <= v["A"], a * T <= v["v_max"] - om,
+                      model.accel_guard(th, om, thf, a, B, T))
+    assert_real_counterexample(liveness.RANKING_ACCELERATE.mutated(
+        "choice", any_admissible, "not-maximal"))
+    # Braking with less than the model's B (b < B) loses the invariant.
+    def weak_brake(_t: Any, v: Mapping[str, Any]) -> Any:
+        return z3.And(v["A"] > 0, v["B"] > 0, v["T"] > 0, v["v_max"] > 0, v["tol"] > 0,
+                      v["b"] > 0, 2 * v["b"] <= v["B"])
+    assert_real_counterexample(liveness.RANKING_BRAKE.mutated("params", weak_brake, "weak"))

@@ -2,31 +2,35 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 from fractions import Fraction
 from pathlib import Path
 
+import numpy as np
 import pytest
 import z3
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from control import model
-from control.proofs import fk_box, joint1d, reflected, relative
+from control.joint import JointLimits, integrate, joint_accel, towards_accel
+from control.multi import ControllerParams, relative_gaps, relative_terms
+from control.proofs import fk_box, joint1d, lever, liveness, reflected, relative
 from control.proofs.obligation import Claim, Obligation, discharge
 from control.proofs.registry import PROVIDERS, Registry
 from hri.cli.main import main
 from hri.cli.prove import prove_and_report
 from hri.errors import ConfigError
 
-OURS = ("control.proofs.joint1d", "control.proofs.reflected", "control.proofs.relative",
-        "control.proofs.fk_box")
+OURS = ("control.proofs.joint1d", "control.proofs.liveness", "control.proofs.reflected",
+        "control.proofs.relative", "control.proofs.lever", "control.proofs.fk_box")
 
 
 def test_every_builtin_obligation_is_proved() -> None:
     for module in OURS:
         assert module in PROVIDERS
     obligations = Registry(OURS).all()
-    assert len(obligations) >= 11
+    assert len(obligations) >= 19
     for ob in obligations:
         result = discharge(ob, timeout_ms=60_000)
         assert result.result == "proved", result.to_json()
@@ -165,3 +169,189 @@ def test_controller_choice_satisfies_the_exact_guard() -> None:
     a = model.max_admissible_accel(th, om, thf, A, B, T)
     exact = [Fraction(x) for x in (th, om, thf, a, B, T)]
     assert model.accel_guard(*exact)
+
+
+# --- lever-arm reduction (control/proofs/lever.py) ------------------------------------------
+
+GUARDED_ROBOTS = ("arm4", "panda", "ur5e", "iiwa14")
+
+
+def _robot_params(name: str) -> ControllerParams:
+    from control.robots import get_robot
+    return ControllerParams.for_robot(get_robot(name), T=0.004)
+
+
+@pytest.mark.parametrize("name", GUARDED_ROBOTS)
+def test_pair_gaps_move_at_most_by_the_lever_arm_bound(name: str) -> None:
+    # The lemma's geometric premise, on the code's own R_k (build_guards): a pair's gap changes
+    # by at most Σ_k R_k·|Δq_k|, for small and large joint moves.
+    params = _robot_params(name)
+    g = params.guards
+    assert g.n_pairs > 0
+    rng = np.random.default_rng(3)
+    lo = np.array([j.q_min for j in params.robot.joints])
+    hi = np.array([j.q_max for j in params.robot.joints])
+    worst = 0.0
+    for _ in range(300):
+        q = rng.uniform(lo, hi)
+        dq = rng.normal(size=q.shape) * rng.choice([1e-3, 0.05, 0.5])
+        q2 = np.clip(q + dq, lo, hi)
+        change = np.abs(relative_gaps(params.robot, g, q2)[:g.n_pairs]
+                        - relative_gaps(params.robot, g, q)[:g.n_pairs])
+        bound = g.lever @ np.abs(q2 - q)
+        assert np.all(change <= bound + 1e-12), (q, q2, change, bound)
+        worst = max(worst, float(np.max(change / np.maximum(bound, 1e-300))))
+    assert worst > 0.05  # the bound is not vacuous: some moves use a good part of it
+
+
+def _exact(term: object) -> Fraction:
+    value = z3.simplify(term)
+    return Fraction(value.numerator_as_long(), value.denominator_as_long())
+
+
+@settings(max_examples=60, deadline=None)
+@given(seed=st.integers(0, 10_000), name=st.sampled_from(GUARDED_ROBOTS))
+def test_lever_terms_float_and_z3_agree_with_the_controller(seed: int, name: str) -> None:
+    # The proof's pair terms (lever.pair_terms, on floats and on Z3 rationals) equal the
+    # controller's (multi.relative_terms), and the exact guard decides like the float one.
+    params = _robot_params(name)
+    g = params.guards
+    rng = np.random.default_rng(seed)
+    n = params.robot.dof
+    q = rng.uniform(-2, 2, n)
+    qd = rng.normal(size=n) * rng.choice([0.0, 0.1, 1.0], size=n)
+    qdd = rng.normal(size=n) * 5.0
+    T = 0.004
+    c, A_c, B_c = relative_terms(g, q, qd, qdd, T)
+    gaps = relative_gaps(params.robot, g, q)
+    for r in range(g.n_pairs):
+        ks = np.flatnonzero(g.lever[r])
+        alpha = [float(abs(qdd[k]) if qd[k] == 0.0 else qdd[k] * np.sign(qd[k])) for k in ks]
+        args = ([float(g.lever[r, k]) for k in ks], [float(abs(qd[k])) for k in ks],
+                [lever.speed_up_part(a) for a in alpha], [float(g.brake[k]) for k in ks])
+        fc, fA, fend, fstop = lever.pair_terms(*args, T)
+        assert fc == pytest.approx(c[r], rel=1e-12, abs=1e-300)
+        assert fA == pytest.approx(A_c[r], rel=1e-12, abs=1e-300)
+        assert lever.closing_brake(fend, fstop) == pytest.approx(B_c[r], rel=1e-12)
+        def rv(xs: list[float]) -> list[object]:
+            return [z3.RealVal(Fraction(x)) for x in xs]
+        zc, zA, zend, zstop = lever.pair_terms(
+            rv(args[0]), rv(args[1]), [lever.speed_up_part(a) for a in rv(alpha)], rv(args[3]),
+            z3.RealVal(Fraction(T)))
+        assert float(_exact(zc)) == pytest.approx(fc, rel=1e-12, abs=1e-300)
+        assert float(_exact(zA)) == pytest.approx(fA, rel=1e-12, abs=1e-300)
+        exact_Bc = (_exact(zend) ** 2 / _exact(zstop) if _exact(zend) > 0 else Fraction(1))
+        gap = Fraction(float(gaps[r]))
+        margin = 2 * exact_Bc * gap - (_exact(zc) ** 2 + (_exact(zA) + exact_Bc) * (
+            _exact(zA) * Fraction(T) ** 2 + 2 * Fraction(T) * _exact(zc)))
+        if abs(margin) > 1e-9 * (1 + abs(gap)):
+            assert bool(model.relative_guard(gap, _exact(zc), _exact(zA), exact_Bc, Fraction(T))) \
+                == bool(model.relative_guard(float(gaps[r]), c[r], A_c[r], B_c[r], T))
+
+
+@settings(max_examples=100, deadline=None)
+@given(s=st.lists(st.floats(0.0, 3.0), min_size=2, max_size=2),
+       alpha=st.lists(st.floats(-20.0, 20.0), min_size=2, max_size=2),
+       frac=st.lists(st.floats(0.0, 1.0), min_size=2, max_size=2),
+       R=st.lists(st.floats(0.01, 1.5), min_size=2, max_size=2),
+       B=st.lists(st.floats(0.5, 20.0), min_size=2, max_size=2), slack=st.floats(0.0, 0.1))
+def test_reduction_holds_in_exact_simulation(s: list[float], alpha: list[float],
+                                             frac: list[float], R: list[float], B: list[float],
+                                             slack: float) -> None:
+    # Float-vs-Z3 agreement on random states: at the smallest gap the guard accepts, the
+    # exact joint motions (then braking) never close more than the gap, and the Z3 claim's
+    # hypotheses and conclusion evaluate as the simulation says.
+    T = Fraction(1, 250)
+    sF = [Fraction(x) for x in s]
+    aF = [Fraction(x) for x in alpha]
+    c, A_c, c_end, stop = lever.pair_terms([Fraction(x) for x in R], sF,
+                                           [lever.speed_up_part(a) for a in aF],
+                                           [Fraction(x) for x in B], T)
+    Bc = c_end * c_end / stop if c_end > 0 else Fraction(1)
+    need = (c * c + (A_c + Bc) * (A_c * T * T + 2 * T * c)) / (2 * Bc)
+    gap = need + Fraction(slack)
+    assert model.relative_guard(gap, c, A_c, Bc, T)
+    values: dict[str, Fraction] = {"T": T, "gap": gap, "B_close": Bc}
+    for k in (1, 2):
+        values |= {f"s{k}": sF[k - 1], f"alpha{k}": aF[k - 1], f"B{k}": Fraction(B[k - 1]),
+                   f"R{k}": Fraction(R[k - 1]), f"L{k}": Fraction(R[k - 1])}
+        # A time the joint really moves for: the cycle, or until a brake brings it to rest.
+        stop_t = -sF[k - 1] / aF[k - 1] if aF[k - 1] < 0 else T
+        values[f"t{k}"] = min(T, stop_t) * Fraction(frac[k - 1])
+    replay = lever.replay_reduction(values, lever.LEVER_REDUCTION)
+    assert not replay.violated, replay.detail
+    hypotheses, conclusion = lever.LEVER_REDUCTION.holds_at(values)
+    assert hypotheses and conclusion
+
+
+# --- liveness (control/proofs/liveness.py) --------------------------------------------------
+
+def _run_to_band(limits: JointLimits, T: float, q0: float, qf: float, max_cycles: int
+                 ) -> tuple[int, list[float]]:
+    """Cycles until |qf − q| ≤ tol, with every cycle's advance towards the target."""
+    q, w = q0, 0.0
+    advances: list[float] = []
+    for n in range(max_cycles + 1):
+        if abs(qf - q) <= limits.tol:
+            return n, advances
+        a = joint_accel(q, w, qf, limits, T)
+        q_new, w = integrate(q, w, a, T)
+        advances.append(abs(qf - q) - abs(qf - q_new))
+        q = q_new
+    raise AssertionError(f"not within tol after {max_cycles} cycles")
+
+
+@settings(max_examples=40, deadline=None)
+@given(A=st.floats(0.5, 20.0), B_frac=st.floats(0.2, 1.0), b_extra=st.floats(1.0, 2.0),
+       T=st.sampled_from([0.001, 0.004, 0.01]), v_max=st.floats(0.2, 5.0),
+       tol=st.sampled_from([1e-5, 1e-4, 1e-3]), d=st.floats(-3.0, 3.0))
+def test_cycles_to_target_never_exceed_the_ranking_bound(
+        A: float, B_frac: float, b_extra: float, T: float, v_max: float, tol: float,
+        d: float) -> None:
+    B = B_frac * A
+    limits = JointLimits(A=A, B=B, v_max=v_max, tol=tol, brake_cmd=B * b_extra)
+    bound = liveness.cycles_bound(abs(d), A, B, limits.brake_cmd, T, v_max, tol)
+    eps = float(liveness.ranking_epsilon(A, B, limits.brake_cmd, T, v_max, tol))
+    cycles, advances = _run_to_band(limits, T, 0.3, 0.3 + d, bound)
+    assert cycles <= bound
+    # Stronger, per cycle (the ranking itself): every cycle before arrival advanced by ε.
+    assert all(x >= eps * (1 - 1e-9) for x in advances[:-1]), (min(advances), eps)
+
+
+@settings(max_examples=200, deadline=None)
+@given(om_frac=st.floats(0.0, 1.0), d=st.floats(1e-4, 2.0), A=st.floats(0.5, 20.0),
+       B=st.floats(0.5, 20.0), T=st.sampled_from([0.001, 0.004, 0.01]), v_max=st.floats(0.2, 5.0))
+def test_float_controller_meets_the_ranking_choice_hypotheses(
+        om_frac: float, d: float, A: float, B: float, T: float, v_max: float) -> None:
+    # The obligation models the choice as: brake only when the robust zero guard fails, else
+    # an exact-guard a ∈ [0, min(A, (v_max−ω)/T)] at least half any admissible witness w.
+    om = min(v_max, om_frac * (2 * B * d) ** 0.5)
+    limits = JointLimits(A=A, B=B, v_max=v_max, tol=1e-4)
+    a = towards_accel(0.0, om, d, limits, T, "max-admissible")
+    F = Fraction
+    x0, v0, xf = F(0), F(om), F(d)
+    if a < 0:
+        assert not model.guard_holds_robustly(0.0, om, d, 0.0, B, T) or \
+            not model.accel_guard(0.0, om, d, 0.0, B, T)
+        return
+    assert a <= A and a * T <= v_max - om + 1e-15
+    assert model.accel_guard(x0, v0, xf, F(a), F(B), F(T))
+    w = liveness.ranking_witness(F(A), F(B), F(T), F(v_max), F(1e-4))
+    for cand in (w, w / 3, F(a) * 2, F(a) * F(101, 100)):
+        if cand * F(T) <= F(v_max) - F(om) and cand <= F(A) and model.accel_guard(
+                x0, v0, xf, cand, F(B), F(T)):
+            assert 2 * F(a) >= cand
+
+
+def test_ranking_epsilon_is_the_minimum_of_its_terms() -> None:
+    A, B, b, T, v_max, tol = (Fraction(x) for x in (10, 8, 10, "0.004", 2, "1e-4"))
+    eps = liveness.ranking_epsilon(A, B, b, T, v_max, tol)
+    w = min(A, B, v_max / (2 * T), tol / (4 * T * T))
+    v0 = min(tol / (4 * T), B * T)
+    assert eps == min(min(tol / 8, 8 * B * T * T, v_max * T / 2), w * T * T / 4,
+                      b * T * T / 2, v0 * v0 / (2 * b))
+    assert eps > 0
+    assert liveness.cycles_bound(1.0, 10, 8, 10, 0.004, 2, 1e-4) == math.ceil(
+        (Fraction(1) - Fraction(1e-4)) / liveness.ranking_epsilon(
+            *(Fraction(x) for x in (10, 8, 10, 0.004, 2, 1e-4))))
+    assert liveness.cycles_bound(1e-5, 10, 8, 10, 0.004, 2, 1e-4) == 0

@@ -53,7 +53,7 @@ def speed_up_part(alpha: Any) -> Any:
     """Return a⁺ = max(0, α), the part of a command (along the motion) that speeds a joint up."""
     if isinstance(alpha, z3.ExprRef):
         return z3.If(alpha > 0, alpha, 0 * alpha)
-    return max(0.0 * alpha, alpha)
+    return alpha if alpha > 0 else alpha - alpha  # a zero of alpha's own type
 
 
 def pair_terms(levers: Sequence[Any], speeds: Sequence[Any], a_ups: Sequence[Any],
