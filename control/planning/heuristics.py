@@ -277,36 +277,33 @@ class LMCut(_Relaxed):
         goal = self.goal
         start = self.facts_of(state)
         free = [False] * n_ops  # cost 0: in an inherited landmark or cut once here
-        # Zero-cost achievers per fact, for the goal-zone walk (achievers of handempty or a
-        # clear fact are dozens, of which few are free).
-        free_ach: list[list[int]] = [[] for _ in range(nf)]
         cuts: list[tuple[int, ...]] = list(inherited)
         lowering = 0
         for cut_ops in inherited:
             for o in cut_ops:
                 free[o] = True
                 lowering |= 1 << o
-                for q in op_add[o]:
-                    free_ach[q].append(o)
-        # Full 0-1 pass: hmax per fact, opval (max over preconditions) and pcf per operator.
+        # Full 0-1 pass, level by level: hmax per fact, opval (max over preconditions) and pcf
+        # per operator. Free operators add to the level being read, costly ones to the next.
         hmax = [INF] * nf
         opval = [INF] * n_ops
         pcf = [-1] * n_ops
         counter = self.pre_count.copy()
         for f in start:
             hmax[f] = 0
-        buckets: list[list[int]] = [list(start), []]
+        cur = start
+        nxt: list[int] = []
         for o in self.no_pre:
             opval[o] = 0
             nc = 0 if free[o] else 1
             for q in op_add[o]:
                 if hmax[q] > nc:
                     hmax[q] = nc
-                    buckets[nc].append(q)
+                    (nxt if nc else cur).append(q)
         c = 0
-        while c < len(buckets):
-            bucket = buckets[c]
-            for f in bucket:  # grows while iterated when zero-cost adds land in it
+        while cur:
+            c1 = c + 1
+            for f in cur:  # grows while iterated when zero-cost adds land in it
                 if hmax[f] != c:
                     continue
                 for o in pre_to_ops[f]:
@@ -315,14 +312,21 @@ class LMCut(_Relaxed):
                         continue
                     opval[o] = c
                     pcf[o] = f
-                    nc = c if free[o] else c + 1
-                    for q in op_add[o]:
-                        if nc < hmax[q]:
-                            hmax[q] = nc
-                            while len(buckets) <= nc:
-                                buckets.append([])
-                            buckets[nc].append(q)
-            c += 1
+                    if free[o]:
+                        for q in op_add[o]:
+                            if hmax[q] > c:
+                                hmax[q] = c
+                                cur.append(q)
+                    else:
+                        for q in op_add[o]:
+                            if hmax[q] > c1:
+                                hmax[q] = c1
+                                nxt.append(q)
+            cur = nxt
+            nxt = []
+            c = c1
+        # Every finite hmax is below `levels`, and the repairs below only lower values.
+        levels = c
         total = len(inherited)
         while True:
             goal_cost = 0
@@ -349,7 +353,9 @@ class LMCut(_Relaxed):
             while stack:
                 q = stack.pop()
                 zone_facts.append(q)
-                for o in free_ach[q]:
+                for o in achievers[q]:
+                    if not free[o]:
+                        continue
                     f = pcf[o]
                     if f >= 0 and not zone[f]:
                         zone[f] = True
@@ -395,24 +401,20 @@ class LMCut(_Relaxed):
             cuts.append(tuple(cut))
             # Incremental h_max repair: cut operators now cost 0, so only facts reached
             # through them can get cheaper; repair in increasing cost order.
-            buckets = [[] for _ in range(goal_cost + 1)]
+            buckets: list[list[int]] = [[] for _ in range(levels)]
             lowest = goal_cost
             for o in cut:
                 free[o] = True
                 lowering |= 1 << o
                 v = opval[o]
                 for q in op_add[o]:
-                    free_ach[q].append(o)
                     if v < hmax[q]:
                         hmax[q] = v
-                        while len(buckets) <= v:
-                            buckets.append([])
                         buckets[v].append(q)
                         if v < lowest:
                             lowest = v
-            c = lowest
-            while c < len(buckets):
-                for f in buckets[c]:
+            for c in range(lowest, levels):
+                for f in buckets[c]:  # grows while iterated when zero-cost adds land in it
                     if hmax[f] != c:
                         continue
                     for o in pre_to_ops[f]:
@@ -432,10 +434,7 @@ class LMCut(_Relaxed):
                         for q in op_add[o]:
                             if nc < hmax[q]:
                                 hmax[q] = nc
-                                while len(buckets) <= nc:
-                                    buckets.append([])
                                 buckets[nc].append(q)
-                c += 1
 
     def lowering_ops(self) -> int:
         """Operators of the last evaluation's cuts: only they can lower the estimate."""
