@@ -31,7 +31,7 @@ def evaluate(text: str, values: dict[str, Fraction]) -> Any:
 
 def test_models_are_written_and_well_formed(tmp_path: Path) -> None:
     paths = write_models(tmp_path)
-    assert len(paths) == len(all_models()) == 4
+    assert len(paths) == len(all_models()) == 6
     for path, m in zip(paths, all_models(), strict=True):
         text = path.read_text()
         assert text.startswith(f'ArchiveEntry "hri/{m.name}"')
@@ -102,3 +102,24 @@ def test_printer_respects_precedence(term: Any, values: tuple[int, int, int]) ->
     expected = z3.simplify(z3.substitute(term, *subs))
     got = evaluate(to_kyx(term), names)
     assert Fraction(got) == Fraction(expected.as_fraction())
+
+
+def test_lever_and_ranking_models_print_the_proof_expressions() -> None:
+    from control.proofs import liveness
+    from control.proofs.kyx import lever_model, ranking_model
+    g, x1, x2, R1, R2, T = (z3.Real(n) for n in ("g", "x1", "x2", "R1", "R2", "T"))
+    guard = to_kyx(model.relative_guard(g - (R1 * x1 + R2 * x2), z3.Real("c"),
+                                        z3.Real("A_close"), z3.Real("B_close"), T), NAMES)
+    assert f"?({guard});" in lever_model().problem
+    th, om, thf, B = (z3.Real(n) for n in ("theta", "omega", "theta_f", "B"))
+    brake = to_kyx(liveness.robust_zero_guard(thf - th, om, B, T), NAMES)
+    assert f"?!({brake}); a:=-b;" in ranking_model().problem
+    # The printed guard evaluates like the float guard of the controller.
+    values = {"g": Fraction(1, 3), "x1": Fraction(1, 50), "x2": Fraction(1, 70),
+              "R1": Fraction(7, 10), "R2": Fraction(2, 5), "T": Fraction(1, 250),
+              "c": Fraction(3, 2), "Ac": Fraction(5), "Bc": Fraction(9, 2)}
+    for gap in (Fraction(1, 3), Fraction(1, 100), Fraction(1, 1000)):
+        values["g"] = gap
+        gap_left = gap - (values["R1"] * values["x1"] + values["R2"] * values["x2"])
+        assert evaluate(guard, values) == model.relative_guard(
+            gap_left, values["c"], values["Ac"], values["Bc"], values["T"])

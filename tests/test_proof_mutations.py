@@ -200,4 +200,4 @@ def test_ranking_mutants() -> None:
     def weak_brake(_t: Any, v: Mapping[str, Any]) -> Any:
         return z3.And(v["A"] > 0, v["B"] > 0, v["T"] > 0, v["v_max"] > 0, v["tol"] > 0,
                       v["b"] > 0, 2 * v["b"] <= v["B"])
-    assert_real_counterexample(liveness.RANKING_BRAKE.mutated("params", weak_brake, "weak"))
+    assert_real_counterexample(liveness.RANKING_STATE.mutated("params", weak_brake, "weak"))

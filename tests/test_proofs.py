@@ -161,7 +161,8 @@ def test_kyx_written_by_cli(tmp_path: Path) -> None:
     assert prove_and_report(Registry(("control.proofs.relative",)),
                             _args(tmp_path, kyx=True)) == 0
     assert sorted(p.name for p in (tmp_path / "kyx").iterdir()) == [
-        "both-directions.kyx", "max-admissible-1d.kyx", "relative-guard.kyx", "seed-1d.kyx"]
+        "both-directions.kyx", "lever-arm-2j.kyx", "max-admissible-1d.kyx",
+        "max-admissible-ranking.kyx", "relative-guard.kyx", "seed-1d.kyx"]
 
 
 def test_controller_choice_satisfies_the_exact_guard() -> None:

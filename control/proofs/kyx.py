@@ -111,7 +111,7 @@ class KyxModel:
 
 
 R = z3.Real
-NAMES = {"theta_f": "thetaf", "q_f": "qf", "A_close": "Ac", "B_close": "Bc"}
+NAMES = {"theta_f": "thetaf", "q_f": "qf", "A_close": "Ac", "B_close": "Bc", "v_max": "vmax"}
 
 
 def _k(term: Any) -> str:
@@ -173,9 +173,74 @@ def relative_model() -> KyxModel:
                     ("Ac", "Bc", "T", "g"), ("x", "c", "alpha", "t"), problem)
 
 
+def lever_model() -> KyxModel:
+    """Build parallel control of two joints moving one link pair, in joint space (lever arms).
+
+    x_k: joint k's travel towards closing the pair since the start, v_k ≥ 0 its speed; the
+    pair's Cartesian approach is at most R1·x1 + R2·x2 (lever-arm lemma, `lever.py`). The
+    controller computes the closing terms of `lever.pair_terms` and checks `relative_guard`
+    on the remaining gap; otherwise both joints brake (a hold at rest).
+    """
+    from control.proofs.lever import pair_terms
+
+    x1, x2, v1, v2, a1, a2 = (R(n) for n in ("x1", "x2", "v1", "v2", "a1", "a2"))
+    u1, u2, B1, B2, R1, R2 = (R(n) for n in ("au1", "au2", "B1", "B2", "R1", "R2"))
+    g, T, Bc = R("g"), R("T"), R("B_close")
+    c, Ac, ce, st = pair_terms([R1, R2], [v1, v2], [u1, u2], [B1, B2], T)
+    gap_left = g - (R1 * x1 + R2 * x2)
+    inv = _k(gap_left >= R1 * (v1 * v1 / (2 * B1)) + R2 * (v2 * v2 / (2 * B2)))
+    guard = _k(model.relative_guard(gap_left, R("c"), R("A_close"), Bc, T))
+    brake = "{?v1>0; a1:=-B1; ++ ?v1=0; a1:=0;} {?v2>0; a2:=-B2; ++ ?v2=0; a2:=0;}"
+    choose = ("a1:=*; a2:=*; ?(a1>=-B1 & a2>=-B2); "
+              "{?a1>=0; au1:=a1; ++ ?a1<0; au1:=0;} {?a2>=0; au2:=a2; ++ ?a2<0; au2:=0;}")
+    terms = (f"c:={_k(c)}; Ac:={_k(Ac)}; ce:={_k(ce)}; st:={_k(st)}; "
+             "{?ce>0; Bc:=ce^2/st; ++ ?ce=0; Bc:=1;}")
+    ode = ("{x1'=v1, v1'=a1, x2'=v2, v2'=a2, t'=1 & v1>=0 & v2>=0 & t<=T}")
+    problem = (f"T>0 & B1>0 & B2>0 & R1>=0 & R2>=0 & v1>=0 & v2>=0 & x1=0 & x2=0 & {inv}\n"
+               f"  -> [{{ {{ {{ {choose} {terms} ?({guard}); }} ++ {brake} }}\n"
+               f"       t:=0; {ode}\n"
+               f"     }}*@invariant({inv})] R1*x1+R2*x2<=g")
+    return KyxModel("lever-arm-2j", "Two joints closing one link pair: relative guard from "
+                    "joint-space terms and lever arms", ("B1", "B2", "R1", "R2", "T", "g"),
+                    ("x1", "x2", "v1", "v2", "a1", "a2", "au1", "au2", "c", "Ac", "ce", "st",
+                     "Bc", "t"), problem)
+
+
+def ranking_model() -> KyxModel:
+    """Build one cycle of the maximal-admissible joint with its ranking postcondition (liveness).
+
+    A box property over one cycle with a ghost θ0 of the start: at the cycle's end (t = T, or
+    at rest after a brake) the joint is within tol of θf or advanced by ε. The float margins
+    of the brake condition are written as their rationals (`liveness.ROUNDING_MARGIN`, …).
+    """
+    from control.proofs import liveness
+
+    th, om, thf, a, w, B, T = (R(n) for n in ("theta", "omega", "theta_f", "a", "w", "B", "T"))
+    inv = _k(model.invariant(th, om, thf, B))
+    guard_a = _k(model.accel_guard(th, om, thf, a, B, T))
+    guard_w = _k(model.accel_guard(th, om, thf, w, B, T))
+    not_zero = f"!({_k(liveness.robust_zero_guard(thf - th, om, B, T))})"
+    pre = ("A>0 & B>0 & T>0 & vmax>0 & tol>0 & b>=B & "
+           "w>0 & w<=A & w<=B & 2*T*w<=vmax & 4*T^2*w<=tol & "
+           "e1>0 & 8*e1<=tol & e1<=8*B*T^2 & 2*e1<=vmax*T & "
+           "v0>0 & 4*T*v0<=tol & v0<=B*T & "
+           "eps>0 & eps<=e1 & 4*eps<=w*T^2 & 2*eps<=b*T^2 & 2*b*eps<=v0^2 & "
+           f"omega>=0 & omega<=vmax & {inv} & thetaf-theta>tol")
+    ctrl = (f"{{ a:=*; ?(a>=0 & a<=A & a*T<=vmax-omega & {guard_a} & "
+            f"(w*T<=vmax-omega & {guard_w} -> 2*a>=w)); ++ ?{not_zero}; a:=-b; }}")
+    problem = (f"{pre}\n  -> [theta0:=theta; {ctrl}\n"
+               f"      t:=0; {_ode('theta', 'omega', 'a', 'omega>=0 & ')}]\n"
+               f"     ((t=T | omega=0 & a<0) -> (thetaf-theta<=tol | theta-theta0>=eps))")
+    return KyxModel("max-admissible-ranking", "One cycle of the maximal-admissible joint: "
+                    "arrive within tol or advance by eps (liveness ranking)",
+                    ("A", "B", "b", "T", "vmax", "tol", "thetaf", "w", "e1", "v0", "eps"),
+                    ("theta", "theta0", "omega", "a", "t"), problem)
+
+
 def all_models() -> list[KyxModel]:
     """Return every exported model."""
-    return [seed_model(), max_admissible_model(), both_directions_model(), relative_model()]
+    return [seed_model(), max_admissible_model(), both_directions_model(), relative_model(),
+            lever_model(), ranking_model()]
 
 
 def write_models(directory: Path) -> list[Path]:

@@ -35,7 +35,7 @@ from typing import Any, Literal
 import z3
 
 from control import model
-from control.proofs.obligation import Claim, Obligation, Replay, Vars
+from control.proofs.obligation import Claim, Obligation, Replay, Replayer, Vars
 from control.proofs.simulate import State1D, flow_in_domain
 
 LIVENESS_VARS: tuple[str, ...] = ("theta", "omega", "theta_f", "A", "B", "b", "T", "v_max",
@@ -76,7 +76,7 @@ def cycles_bound(distance: float, A: float, B: float, b: float, T: float, v_max:
     return math.ceil((Fraction(distance) - Fraction(tol)) / eps)
 
 
-def _robust_zero_guard(d: Any, omega: Any, B: Any, T: Any) -> Any:
+def robust_zero_guard(d: Any, omega: Any, B: Any, T: Any) -> Any:
     """`model.guard_holds_robustly` at a = 0 with d ≥ 0, exactly (its margins as rationals)."""
     lhs = 2 * B * d
     v2 = omega * omega
@@ -85,10 +85,11 @@ def _robust_zero_guard(d: Any, omega: Any, B: Any, T: Any) -> Any:
 
 
 RANK_VARS: tuple[str, ...] = (*LIVENESS_VARS, "w", "e1", "v0", "eps")
-Branch = Literal["accelerate", "brake"]
+Branch = Literal["accelerate", "brake", "either"]
+Part = Literal["rank", "state"]
 
 
-def _ranking(v: Vars, branch: Branch) -> Claim:
+def _ranking(v: Vars, branch: Branch, part: Part = "rank") -> Claim:
     """One branch of the controller's choice; ε, w, ε₁, v₀ as variables below their bounds.
 
     Proving the claim for every w, ε₁, v₀, ε under their bounds proves it for the minima that
@@ -99,13 +100,13 @@ def _ranking(v: Vars, branch: Branch) -> Claim:
     th, om, thf, A, B, b, T, vm, tol, a, te = (v[n] for n in LIVENESS_VARS)
     w, e1, v0, eps = v["w"], v["e1"], v["v0"], v["eps"]
     d = thf - th
-    if branch == "accelerate":
-        choice = z3.And(
-            a >= 0, a <= A, a * T <= vm - om, model.accel_guard(th, om, thf, a, B, T),
-            z3.Implies(z3.And(w * T <= vm - om, model.accel_guard(th, om, thf, w, B, T)),
-                       2 * a >= w))
-    else:
-        choice = z3.And(a == -b, z3.Not(_robust_zero_guard(d, om, B, T)))
+    accelerate = z3.And(
+        a >= 0, a <= A, a * T <= vm - om, model.accel_guard(th, om, thf, a, B, T),
+        z3.Implies(z3.And(w * T <= vm - om, model.accel_guard(th, om, thf, w, B, T)),
+                   2 * a >= w))
+    brake = z3.And(a == -b, z3.Not(robust_zero_guard(d, om, B, T)))
+    choice = (accelerate if branch == "accelerate" else brake if branch == "brake"
+              else z3.Or(accelerate, brake))
     end_speed = model.speed_after(om, a, T)
     th2 = model.position_after(th, om, a, te)
     om2 = model.speed_after(om, a, te)
@@ -126,26 +127,31 @@ def _ranking(v: Vars, branch: Branch) -> Claim:
             ("cycle", z3.Or(z3.And(end_speed >= 0, te == T),
                             z3.And(end_speed < 0, om2 == 0))),
         ),
-        z3.And(z3.Or(thf - th2 <= tol, th2 - th >= eps),
-               om2 >= 0, om2 <= vm, model.invariant(th2, om2, thf, B)),
+        # Split in two claims: nlsat takes ~10x longer on the conjunction than on its parts.
+        z3.Or(thf - th2 <= tol, th2 - th >= eps) if part == "rank"
+        else z3.And(om2 >= 0, om2 <= vm, model.invariant(th2, om2, thf, B)),
     )
 
 
-def replay_ranking(values: Mapping[str, Fraction], _ob: Obligation) -> Replay:
-    """Run the cycle exactly (brake to rest and hold); violated if it neither arrives nor ranks."""
-    th, om, thf = values["theta"], values["omega"], values["theta_f"]
-    end, evolved = flow_in_domain(State1D(th, om), values["a"], values["T"])
-    eps = values["eps"]  # the claim's ε (any value below the bounds; the minimum is one)
-    arrived = thf - end.position <= values["tol"]
-    advanced = end.position - th
-    state_ok = (0 <= end.speed <= values["v_max"]
-                and bool(model.invariant(end.position, end.speed, thf, values["B"])))
-    return Replay(
-        violated=not ((arrived or advanced >= eps) and state_ok),
-        detail=f"a={float(values['a']):.6g} for {float(evolved):.6g} s: advance "
-               f"{float(advanced):.6g} vs ε={float(eps):.6g}, left {float(thf - end.position):.6g}"
-               f" vs tol {float(values['tol']):.6g}, speed {float(end.speed):.6g}",
-    )
+def _replay(part: Part) -> Replayer:
+    def replay(values: Mapping[str, Fraction], _ob: Obligation) -> Replay:
+        """Run the cycle exactly (brake to rest and hold); check the ranking or the state."""
+        th, om, thf = values["theta"], values["omega"], values["theta_f"]
+        end, evolved = flow_in_domain(State1D(th, om), values["a"], values["T"])
+        eps = values["eps"]  # the claim's ε (any value below the bounds; the minimum is one)
+        arrived = thf - end.position <= values["tol"]
+        advanced = end.position - th
+        state_ok = (0 <= end.speed <= values["v_max"]
+                    and bool(model.invariant(end.position, end.speed, thf, values["B"])))
+        ok = (arrived or advanced >= eps) if part == "rank" else state_ok
+        return Replay(
+            violated=not ok,
+            detail=f"a={float(values['a']):.6g} for {float(evolved):.6g} s: advance "
+                   f"{float(advanced):.6g} vs ε={float(eps):.6g}, left "
+                   f"{float(thf - end.position):.6g} vs tol {float(values['tol']):.6g}, speed "
+                   f"{float(end.speed):.6g}, state {'kept' if state_ok else 'lost'}",
+        )
+    return replay
 
 
 def _build_accelerate(v: Vars) -> Claim:
@@ -156,27 +162,39 @@ def _build_brake(v: Vars) -> Claim:
     return _ranking(v, "brake")
 
 
+def _build_state(v: Vars) -> Claim:
+    return _ranking(v, "either", "state")
+
+
 _RANK_STATE = ("0≤ω≤v_max, ω²≤2B(θf−θ), θf−θ>tol, ε≤min(ε₁, wT²/4, bT²/2, v₀²/(2b)) "
                "[w, ε₁, v₀ below their bounds]")
-_RANK_END = "⟹ (θf−θ' ≤ tol ∨ θ'−θ ≥ ε) ∧ 0≤ω'≤v_max ∧ ω'²≤2B(θf−θ')"
+_RANK_END = "⟹ θf−θ' ≤ tol ∨ θ'−θ ≥ ε"
+_ACCEL = "a∈[0, min(A,(v_max−ω)/T)], guard(a), (wT≤v_max−ω ∧ guard(w) → a ≥ w/2)"
+_BRAKE = "a=−b, ¬guard₀ (with the float margins)"
 RANKING_ACCELERATE = Obligation(
     name="max-admissible-ranking-accelerate",
-    statement=f"A,B,T,v_max,tol>0, {_RANK_STATE}, a∈[0, min(A,(v_max−ω)/T)], guard(a), "
-              f"(wT≤v_max−ω ∧ guard(w) → a ≥ w/2), θ'=θ(T) {_RANK_END}",
-    variables=RANK_VARS, build=_build_accelerate, replay=replay_ranking,
+    statement=f"A,B,T,v_max,tol>0, {_RANK_STATE}, {_ACCEL}, θ'=θ(T) {_RANK_END}",
+    variables=RANK_VARS, build=_build_accelerate, replay=_replay("rank"),
     meaning="a cycle that accelerates (or cruises) either ends within tol of θf or advances "
             "by ε",
 )
 RANKING_BRAKE = Obligation(
     name="max-admissible-ranking-brake",
-    statement=f"A,B,T,v_max,tol>0, b≥B, {_RANK_STATE}, a=−b, ¬guard₀ (float margins), "
-              f"θ' = θ at T or at rest {_RANK_END}",
-    variables=RANK_VARS, build=_build_brake, replay=replay_ranking,
+    statement=f"A,B,T,v_max,tol>0, b≥B, {_RANK_STATE}, {_BRAKE}, θ' at T or at rest "
+              f"{_RANK_END}",
+    variables=RANK_VARS, build=_build_brake, replay=_replay("rank"),
     meaning="a braking cycle either ends within tol of θf or advances by ε; with the "
             "accelerate case: within tol after at most ⌈(d₀−tol)/ε⌉ cycles",
+)
+RANKING_STATE = Obligation(
+    name="max-admissible-ranking-state",
+    statement=f"same hypotheses, a ∈ {{{_ACCEL}}} ∪ {{{_BRAKE}}} "
+              "⟹ 0≤ω'≤v_max ∧ ω'²≤2B(θf−θ')",
+    variables=RANK_VARS, build=_build_state, replay=_replay("state"),
+    meaning="the ranking's hypotheses on the state hold again after the cycle (induction)",
 )
 
 
 def obligations() -> list[Obligation]:
     """Liveness obligations."""
-    return [RANKING_ACCELERATE, RANKING_BRAKE]
+    return [RANKING_ACCELERATE, RANKING_BRAKE, RANKING_STATE]
