@@ -349,12 +349,13 @@ class LMCut(_Relaxed):
             zone = [False] * nf
             zone[g_star] = True
             stack = [g_star]
-            zone_facts = []
+            # Costly achievers of zone facts, met on the way: the fast cut's candidates.
+            entering: list[int] = []
             while stack:
                 q = stack.pop()
-                zone_facts.append(q)
                 for o in achievers[q]:
                     if not free[o]:
+                        entering.append(o)
                         continue
                     f = pcf[o]
                     if f >= 0 and not zone[f]:
@@ -362,8 +363,7 @@ class LMCut(_Relaxed):
                         stack.append(f)
             cut: list[int] = []
             if self.fast_cut:
-                cut = list({o for q in zone_facts for o in achievers[q]
-                            if not free[o] and opval[o] < INF
+                cut = list({o for o in entering if opval[o] < INF
                             and (pcf[o] < 0 or not zone[pcf[o]])})
             else:
                 # Forward from the state over justification edges avoiding the zone; operators
