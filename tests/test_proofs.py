@@ -311,12 +311,24 @@ def test_cycles_to_target_never_exceed_the_ranking_bound(
         d: float) -> None:
     B = B_frac * A
     limits = JointLimits(A=A, B=B, v_max=v_max, tol=tol, brake_cmd=B * b_extra)
-    bound = liveness.cycles_bound(abs(d), A, B, limits.brake_cmd, T, v_max, tol)
-    eps = float(liveness.ranking_epsilon(A, B, limits.brake_cmd, T, v_max, tol))
+    b = limits.brake_cmd
+    bound = liveness.cycles_bound(abs(d), A, B, b, T, v_max, tol)
+    single = liveness.cycles_bound_single(abs(d), A, B, b, T, v_max, tol)
+    assert bound <= single + 64
     cycles, advances = _run_to_band(limits, T, 0.3, 0.3 + d, bound)
     assert cycles <= bound
-    # Stronger, per cycle (the ranking itself): every cycle before arrival advanced by ε.
-    assert all(x >= eps * (1 - 1e-9) for x in advances[:-1]), (min(advances), eps)
+    # Stronger, per cycle (the ranking itself, at every threshold δ the phased bound uses):
+    # a cycle that starts beyond δ and does not end within δ advanced by ε(δ).
+    left = [abs(d)]
+    for x in advances:
+        left.append(left[-1] - x)
+    for delta in {tol, 4 * tol, abs(d) / 2, abs(d) / 8}:
+        if delta < tol:
+            continue
+        eps = float(liveness.ranking_epsilon(A, B, b, T, v_max, delta))
+        for before, after, x in zip(left, left[1:], advances, strict=False):
+            if before > delta and after > delta * (1 + 1e-9):
+                assert x >= eps * (1 - 1e-9), (delta, before, after, x, eps)
 
 
 @settings(max_examples=200, deadline=None)
@@ -352,7 +364,13 @@ def test_ranking_epsilon_is_the_minimum_of_its_terms() -> None:
     assert eps == min(min(tol / 8, 8 * B * T * T, v_max * T / 2), w * T * T / 4,
                       b * T * T / 2, v0 * v0 / (2 * b))
     assert eps > 0
-    assert liveness.cycles_bound(1.0, 10, 8, 10, 0.004, 2, 1e-4) == math.ceil(
+    assert liveness.cycles_bound_single(1.0, 10, 8, 10, 0.004, 2, 1e-4) == math.ceil(
         (Fraction(1) - Fraction(1e-4)) / liveness.ranking_epsilon(
             *(Fraction(x) for x in (10, 8, 10, 0.004, 2, 1e-4))))
     assert liveness.cycles_bound(1e-5, 10, 8, 10, 0.004, 2, 1e-4) == 0
+    # The phased bound: one phase per halving of the threshold, each ⌈length/ε(threshold)⌉.
+    phased = liveness.cycles_bound(0.4e-3, 10, 8, 10, 0.004, 2, 1e-4)
+    lims = [Fraction(x) for x in (10, 8, 10, 0.004, 2)]
+    d0, tol_f = Fraction(0.4e-3), Fraction(1e-4)
+    assert phased == sum(math.ceil((hi - lo) / liveness.ranking_epsilon(*lims, lo))
+                         for hi, lo in ((d0, d0 / 2), (d0 / 2, tol_f)))

@@ -8,7 +8,9 @@ any fixed admissible bound A' ≤ A in place of A):
   Rank d − tol. Every cycle from a state with 0 ≤ ω ≤ v_max, ω² ≤ 2Bd and d > tol either ends
   within tol of the target (d' ≤ tol) or advances by at least ε = `ranking_epsilon(...)` > 0,
   and ends in a state of the same kind (0 ≤ ω' ≤ v_max, invariant). Hence the joint is within
-  tol of θf after at most N = ⌈(d₀ − tol)/ε⌉ cycles (`cycles_bound`).
+  tol of θf after at most N = ⌈(d₀ − tol)/ε⌉ cycles (`cycles_bound_single`). The claims hold
+  for any threshold in place of tol, which gives the much tighter phased bound `cycles_bound`
+  (halve the threshold from d₀ down to tol; sum each phase's ⌈length/ε(threshold)⌉).
 
 ε = min(ε₁, w·T²/4, b·T²/2, v₀²/(2b)) with w = min(A, B, v_max/(2T), tol/(4T²)),
 ε₁ = min(tol/8, 8BT², v_max·T/2), v₀ = min(tol/(4T), B·T). Why each term (cases of the proof):
@@ -67,13 +69,34 @@ def ranking_epsilon(A: Any, B: Any, b: Any, T: Any, v_max: Any, tol: Any) -> Any
     return _min(eps1, w * T * T / 4, b * T * T / 2, v0 * v0 / (2 * b))
 
 
-def cycles_bound(distance: float, A: float, B: float, b: float, T: float, v_max: float,
-                 tol: float) -> int:
-    """Return N = ⌈(d₀ − tol)/ε⌉: cycles until a joint d₀ from its target is within tol."""
+def cycles_bound_single(distance: float, A: float, B: float, b: float, T: float,
+                        v_max: float, tol: float) -> int:
+    """Return N = ⌈(d₀ − tol)/ε(tol)⌉: cycles until a joint d₀ from its target is within tol."""
     if distance <= tol:
         return 0
     eps = Fraction(ranking_epsilon(*(Fraction(x) for x in (A, B, b, T, v_max, tol))))
     return math.ceil((Fraction(distance) - Fraction(tol)) / eps)
+
+
+def cycles_bound(distance: float, A: float, B: float, b: float, T: float, v_max: float,
+                 tol: float) -> int:
+    """Return the phased bound Σ_j ⌈(δ_j − δ_{j+1})/ε(δ_{j+1})⌉, δ₀ = d₀, δ_{j+1} = max(tol, δ_j/2).
+
+    The ranking obligations hold for every threshold in place of tol (the controller's own tol
+    only enters its hold rule, inside the band), so while δ_{j+1} < d ≤ δ_j each cycle ends
+    at or below δ_{j+1} or advances by ε(δ_{j+1}); d never increases. ε is non-decreasing
+    in the threshold, so this is at most `cycles_bound_single` plus the number of phases,
+    and in practice ~10³ times smaller.
+    """
+    if distance <= tol:
+        return 0
+    lims = [Fraction(x) for x in (A, B, b, T, v_max)]
+    hi, low, total = Fraction(distance), Fraction(tol), 0
+    while hi > low:
+        nxt = max(low, hi / 2)
+        total += math.ceil((hi - nxt) / Fraction(ranking_epsilon(*lims, nxt)))
+        hi = nxt
+    return total
 
 
 def robust_zero_guard(d: Any, omega: Any, B: Any, T: Any) -> Any:
