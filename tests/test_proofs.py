@@ -370,7 +370,7 @@ def test_ranking_epsilon_is_the_minimum_of_its_terms() -> None:
     assert liveness.cycles_bound(1e-5, 10, 8, 10, 0.004, 2, 1e-4) == 0
     # The phased bound: one phase per halving of the threshold, each ⌈length/ε(threshold)⌉.
     phased = liveness.cycles_bound(0.4e-3, 10, 8, 10, 0.004, 2, 1e-4)
-    lims = [Fraction(x) for x in (10, 8, 10, 0.004, 2)]
+    fA, fB, fb, fT, fv = (Fraction(x) for x in (10, 8, 10, 0.004, 2))
     d0, tol_f = Fraction(0.4e-3), Fraction(1e-4)
-    assert phased == sum(math.ceil((hi - lo) / liveness.ranking_epsilon(*lims, lo))
+    assert phased == sum(math.ceil((hi - lo) / liveness.ranking_epsilon(fA, fB, fb, fT, fv, lo))
                          for hi, lo in ((d0, d0 / 2), (d0 / 2, tol_f)))

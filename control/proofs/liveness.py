@@ -90,11 +90,11 @@ def cycles_bound(distance: float, A: float, B: float, b: float, T: float, v_max:
     """
     if distance <= tol:
         return 0
-    lims = [Fraction(x) for x in (A, B, b, T, v_max)]
+    fA, fB, fb, fT, fv = (Fraction(x) for x in (A, B, b, T, v_max))
     hi, low, total = Fraction(distance), Fraction(tol), 0
     while hi > low:
         nxt = max(low, hi / 2)
-        total += math.ceil((hi - nxt) / Fraction(ranking_epsilon(*lims, nxt)))
+        total += math.ceil((hi - nxt) / Fraction(ranking_epsilon(fA, fB, fb, fT, fv, nxt)))
         hi = nxt
     return total
 
