@@ -123,6 +123,19 @@ def test_optimal_searches_match_an_independent_lifted_bfs(folder: Path, task: st
 
 
 @needs_bench
+@pytest.mark.parametrize("task", ["task05", "task07", "task09"])
+def test_astar_with_incremental_lmcut_finds_plans_as_short_as_breadth_first(task: str) -> None:
+    # 5-6 blocks: deep enough that most evaluations inherit cuts through several ancestors.
+    d, p = load(BLOCKS, task)
+    blind = solve(d, p, "bfs", "blind", time.perf_counter)
+    for heuristic in ("lmcut", "hmax"):
+        r = solve(d, p, "astar", heuristic, time.perf_counter)
+        assert r.plan is not None and blind.plan is not None
+        assert r.length == blind.length, heuristic
+        assert r.expanded < blind.expanded, heuristic
+
+
+@needs_bench
 @pytest.mark.parametrize("search", ["gbfs", "lazy", "backward", "astar"])
 @pytest.mark.parametrize(("folder", "task"), [(BLOCKS, "task03"), (BLOCKS, "task08"),
                                               (GRIPPER, "task02")])
