@@ -350,7 +350,8 @@ def test_float_controller_meets_the_ranking_choice_hypotheses(
     assert a <= A and a * T <= v_max - om + 1e-15
     assert model.accel_guard(x0, v0, xf, F(a), F(B), F(T))
     w = liveness.ranking_witness(F(A), F(B), F(T), F(v_max), F(1e-4))
-    for cand in (w, w / 3, F(a) * 2, F(a) * F(101, 100)):
+    # Just above twice the choice must be inadmissible (else the choice was not near-maximal).
+    for cand in (w, w / 3, 2 * F(a) * F(1_000_001, 1_000_000) + F(1, 10**12)):
         if cand * F(T) <= F(v_max) - F(om) and cand <= F(A) and model.accel_guard(
                 x0, v0, xf, cand, F(B), F(T)):
             assert 2 * F(a) >= cand
