@@ -14,13 +14,14 @@ from control.planning import (
     PddlError,
     PlanInvalidError,
     ground,
+    lmcut_compiled,
     make_heuristic,
     parse_domain,
     parse_problem,
     solve,
     validate_plan,
 )
-from control.planning.heuristics import INF, LMCut
+from control.planning.heuristics import INF, CompiledLMCut, LMCut
 from control.planning.pddl import Atom, Domain, Problem, parse_domain_text, parse_problem_text
 from control.planning.task import StripsTask
 from hri.cli.main import main
@@ -213,23 +214,54 @@ def test_lmcut_successors_outside_its_cuts_keep_the_estimate_as_a_lower_bound(
         assert lmcut(task.init) > 0 and lmcut.lowering_ops() != -1
 
 
+needs_numba = pytest.mark.skipif(not lmcut_compiled.available(),
+                                 reason="numba missing: the compiled LM-cut is not used")
+
+
+def _lmcut(task: StripsTask, impl: str, exact_cut: bool = False) -> LMCut:
+    h = CompiledLMCut(task) if impl == "compiled" else LMCut(task)
+    h.fast_cut = not exact_cut
+    return h
+
+
+def _cuts(memo: object) -> tuple[tuple[int, ...], ...]:
+    if isinstance(memo, tuple):
+        return memo
+    import numpy as np
+
+    assert isinstance(memo, np.ndarray)
+    return lmcut_compiled.decode(memo)
+
+
 @needs_bench
 @settings(max_examples=10, deadline=None)
 @given(seed=st.integers(0, 10_000), which=st.sampled_from(["task01", "task04", "gripper"]),
        exact_cut=st.booleans())
 def test_incremental_lmcut_from_a_parents_cuts_never_overestimates(seed: int, which: str,
                                                                    exact_cut: bool) -> None:
+    _check_incremental_lmcut(seed, which, "python", exact_cut)
+
+
+@needs_bench
+@needs_numba
+@settings(max_examples=10, deadline=None)
+@given(seed=st.integers(0, 10_000), which=st.sampled_from(["task01", "task04", "gripper"]))
+def test_compiled_incremental_lmcut_never_overestimates(seed: int, which: str) -> None:
+    _check_incremental_lmcut(seed, which, "compiled", False)
+
+
+def _check_incremental_lmcut(seed: int, which: str, impl: str, exact_cut: bool) -> None:
     # A* evaluates each state from its parent's cuts, and the parent itself was evaluated
     # that way: follow a random walk, each step inheriting from the previous evaluation.
     import numpy as np
 
     folder, name = (GRIPPER, "task01") if which == "gripper" else (BLOCKS, which)
     task = ground(*load(folder, name))
-    lmcut = LMCut(task)
-    lmcut.fast_cut = not exact_cut
+    lmcut = _lmcut(task, impl, exact_cut)
+    hmax = make_heuristic("hmax", task)
     rng = np.random.default_rng(seed)
     s = task.init
-    lmcut(s)
+    assert lmcut(s) == len(_cuts(lmcut.memo())) > 0
     memo = lmcut.memo()
     inherited_ever = False
     for _ in range(10):
@@ -237,21 +269,34 @@ def test_incremental_lmcut_from_a_parents_cuts_never_overestimates(seed: int, wh
         for o in ops:  # every successor from the same parent memo
             t = task.operators[o].apply(s)
             value = lmcut.evaluate_child(t, memo, o)
-            assert value <= grounded_distance(task, t), (task.describe(s), o)
+            assert hmax(t) <= value <= grounded_distance(task, t), (task.describe(s), o)
             assert (value == 0) == task.is_goal(t)
+            assert lmcut(t) <= grounded_distance(task, t)
         o = ops[int(rng.integers(len(ops)))]
-        parent_cuts = memo
+        parent_cuts = _cuts(memo)
         s = task.operators[o].apply(s)
-        lmcut.evaluate_child(s, memo, o)
+        value = lmcut.evaluate_child(s, memo, o)
         memo = lmcut.memo()
-        assert memo is not None and parent_cuts is not None
+        cuts = _cuts(memo)
         kept = [c for c in parent_cuts if o not in c]
-        # The inherited landmarks are reported again, disjoint from the new ones.
-        assert memo[:len(kept)] == tuple(kept)
-        flat = [x for c in memo for x in c]
+        # The inherited landmarks are reported again, disjoint from the new ones, and the
+        # lowering set is exactly their operators.
+        assert value == len(cuts)
+        assert cuts[:len(kept)] == tuple(kept)
+        flat = [x for c in cuts for x in c]
         assert len(flat) == len(set(flat))
+        assert lmcut.lowering_ops() == sum(1 << x for x in flat)
         inherited_ever |= bool(kept)
     assert inherited_ever
+
+
+@needs_bench
+@needs_numba
+def test_the_lmcut_that_search_uses_is_the_compiled_one_when_numba_is_there() -> None:
+    task = ground(*load(BLOCKS, "task04"))
+    assert isinstance(make_heuristic("lmcut", task), CompiledLMCut)
+    # Same algorithm: from scratch on the initial state both find the same estimate.
+    assert CompiledLMCut(task)(task.init) == LMCut(task)(task.init)
 
 
 def test_unreachable_goal_is_reported_unsolvable(tmp_path: Path) -> None:

@@ -256,7 +256,7 @@ class LMCut(_Relaxed):
         """Return the sum of the landmark cut costs until the goal's h_max is 0."""
         return self._evaluate(state, ())
 
-    def memo(self) -> tuple[tuple[int, ...], ...] | None:
+    def memo(self) -> object | None:
         """Return the last evaluation's cuts (disjoint operator-id tuples); None: dead end."""
         return self._cuts
 
@@ -441,10 +441,70 @@ class LMCut(_Relaxed):
         return self._lowering
 
 
+class CompiledLMCut(LMCut):
+    """LMCut's fast-cut incremental variant run by the Numba kernel of lmcut_compiled.
+
+    Same algorithm and admissibility argument; only the order in which a cut's operators are
+    repaired differs (a cut is a list here, a set there), so h_max ties and hence some values
+    may differ. Memos are int32/int16 arrays (see lmcut_compiled), not tuples.
+    """
+
+    def __init__(self, task: StripsTask) -> None:
+        import numpy as np
+
+        from control.planning import lmcut_compiled as lc
+
+        super().__init__(task)
+        n_ops = len(self.op_pre)
+        self._np = np
+        self._kernel = lc.kernel()
+        dtype = np.int16 if n_ops < 1 << 15 else np.int32
+        self._arrays = (*lc.csr(self.op_pre), *lc.csr(self.op_add), *lc.csr(self.pre_to_ops),
+                        *lc.csr(self.achievers), np.asarray(self.goal, dtype=np.int32),
+                        np.asarray(self.pre_count, dtype=np.int32))
+        self._out = np.zeros(3 * n_ops + 2, dtype=dtype)
+        self._free = np.zeros(n_ops, dtype=np.bool_)
+        self._empty = np.zeros(0, dtype=dtype)
+        self._memo: object | None = None
+
+    def __call__(self, state: int) -> int:
+        """Return the LM-cut estimate of a state, from scratch."""
+        return self._run(state, self._empty, -1)
+
+    def memo(self) -> object | None:
+        """Return the last evaluation's cuts as a flat array (lmcut_compiled); None: dead end."""
+        return self._memo
+
+    def evaluate_child(self, state: int, parent_memo: object, op: int) -> int:
+        """Estimate for state = op(parent), starting from the parent's cuts without op."""
+        if not isinstance(parent_memo, self._np.ndarray):
+            return self._run(state, self._empty, -1)
+        return self._run(state, parent_memo, op)
+
+    def _run(self, state: int, parent: object, op: int) -> int:
+        np = self._np
+        bits_le = np.unpackbits(np.frombuffer(state.to_bytes(self.nbytes, "little"),
+                                              dtype=np.uint8), bitorder="little")
+        facts = np.flatnonzero(bits_le[:self.nf]).astype(np.int32)
+        n = self._kernel(facts, parent, op, self.nf, len(self.op_pre), *self._arrays,
+                         self._out, self._free)
+        if n < 0:
+            self._memo = None
+            self._lowering = -1
+            return INF
+        self._memo = self._out[:n].copy()
+        self._lowering = int.from_bytes(np.packbits(self._free, bitorder="little").tobytes(),
+                                        "little")
+        return int(self._out[0])
+
+
 def make_heuristic(name: HeuristicName, task: StripsTask) -> Heuristic:
     """Build the named heuristic for a task."""
+    from control.planning.lmcut_compiled import available
+
     table: dict[str, type[Heuristic]] = {"hff": HFF, "hadd": HAdd, "hmax": HMax,
-                                          "lmcut": LMCut, "blind": Blind}
+                                          "lmcut": CompiledLMCut if available() else LMCut,
+                                          "blind": Blind}
     if name not in table:
         from hri.errors import ConfigError, choices
 
