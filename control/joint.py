@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from typing import Literal
 
 from control.model import (
-    accel_guard,
+    guard_holds_robustly,
     max_admissible_accel,
     position_after,
     seed_guard,
@@ -121,7 +121,7 @@ def towards_accel(x: float, v: float, x_f: float, limits: JointLimits, T: float,
             return A_eff
         return -limits.B
     return max_admissible_accel(x, v, x_f, A_eff, limits.B, T) if A_eff > 0.0 else (
-        0.0 if accel_guard(x, v, x_f, 0.0, limits.B, T) else -limits.B)
+        0.0 if guard_holds_robustly(x, v, x_f, 0.0, limits.B, T) else -limits.B)
 
 
 def joint_accel(theta: float, omega: float, theta_f: float, limits: JointLimits, T: float,

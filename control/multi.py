@@ -60,7 +60,11 @@ from numpy.typing import NDArray
 from control.geometry import capsule_gaps, segment_distances_flat
 from control.joint import ControllerKind, JointLimits, brake_accel, joint_accel
 from control.kinematics import chain, link_segments, link_segments_flat
-from control.model import invariant, relative_guard
+from control.model import (
+    GUARD_ABSOLUTE_MARGIN,
+    GUARD_ROUNDING_MARGIN,
+    invariant,
+)
 from control.robot import Robot
 from hri.errors import ConfigError, HriError, choices
 
@@ -364,16 +368,28 @@ def _failing(terms: list[tuple[float, float, float, float]], gaps: list[float], 
              use_drift: bool) -> list[int]:
     """Return the pair rows whose guard fails for these gaps (minus drift when bounding).
 
-    The guard is `control.model.relative_guard` written out (the same expression and order of
-    operations, so the same floats; tested), as two nested calls per row cost more than it.
+    The guard is `control.model.relative_guard` decided with a rounding margin
+    (`relative_guard_robust`): accepted only if the exact guard holds (tested with rationals).
     """
     out: list[int] = []
     for r, ((c, A_c, B_c, drift), gap) in enumerate(zip(terms, gaps, strict=True)):
         x = gap - drift if use_drift else gap
-        # relative_guard(x, c, A_c, B_c, T) = accel_guard(0·x, c, x, A_c, B_c, T)
-        if not 2 * B_c * (x - 0 * x) >= c * c + (A_c + B_c) * (A_c * T * T + 2 * T * c):
+        if not relative_guard_robust(x, c, A_c, B_c, T):
             out.append(r)
     return out
+
+
+def relative_guard_robust(gap: float, c: float, A_c: float, B_c: float, T: float) -> bool:
+    """`control.model.relative_guard` in floats with the margin of `guard_holds_robustly`.
+
+    relative_guard(x, c, A, B, T) = accel_guard(0, c, x, A, B, T); the margin covers rounding,
+    so a state whose exact guard fails is never accepted (written out: it is on the hot path).
+    """
+    lhs = 2.0 * B_c * gap
+    v2 = c * c
+    grow = (A_c + B_c) * (A_c * T * T + 2.0 * T * c)
+    return lhs - v2 - grow >= (GUARD_ROUNDING_MARGIN * (abs(lhs) + v2 + abs(grow))
+                               + GUARD_ABSOLUTE_MARGIN)
 
 
 def cycle(q: FloatArray, qd: FloatArray, q_target: FloatArray, params: ControllerParams,
@@ -439,7 +455,7 @@ def cycle(q: FloatArray, qd: FloatArray, q_target: FloatArray, params: Controlle
             closing = sigma * ws[j]
             a_close = max(0.0, sigma * acc[j]) if closing >= 0.0 else 0.0
             gap = float(g.fold_limit[r]) - abs(qs[j])
-            if not relative_guard(gap, max(0.0, closing), a_close, brake[j], T):
+            if not relative_guard_robust(gap, max(0.0, closing), a_close, brake[j], T):
                 failed.append(g.n_pairs + r)
         if failed:
             mask = g.contributes[failed].any(axis=0)

@@ -210,16 +210,47 @@ def test_cycle_with_shared_segments_equals_its_own_kinematics() -> None:
                                    rtol=0, atol=1e-12)
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=300, deadline=None)
 @given(gap=st.floats(-1.0, 1.0), c=st.floats(0.0, 5.0), A=st.floats(0.0, 50.0),
        B=st.floats(1e-3, 50.0), T=st.floats(1e-4, 1e-2), drift=st.floats(0.0, 0.1),
        use_drift=st.booleans())
-def test_written_out_pair_guard_equals_the_model_guard(gap: float, c: float, A: float, B: float,
-                                                      T: float, drift: float, use_drift: bool
-                                                      ) -> None:
+def test_float_pair_guard_accepts_only_what_the_exact_guard_accepts(
+        gap: float, c: float, A: float, B: float, T: float, drift: float, use_drift: bool
+        ) -> None:
+    from fractions import Fraction
+
     from control.model import relative_guard
     from control.multi import _failing
 
     failed = _failing([(c, A, B, drift)], [gap], T, use_drift)
-    x = gap - drift if use_drift else gap
-    assert (failed == []) == bool(relative_guard(x, c, A, B, T))
+    F = Fraction
+    x = F(gap) - F(drift) if use_drift else F(gap)
+    exact = bool(relative_guard(x, F(c), F(A), F(B), F(T)))
+    if failed == []:
+        assert exact  # sound: rounding never accepts a failing state
+    else:
+        # and not needlessly strict: a rejected state is within the margin of failing
+        lhs = 2 * F(B) * x
+        rhs = F(c) ** 2 + (F(A) + F(B)) * (F(A) * F(T) ** 2 + 2 * F(T) * F(c))
+        assert lhs - rhs <= F(1e-9) * (abs(lhs) + abs(rhs)) + F(1e-190)
+
+
+def test_float_pair_guard_rejects_a_state_rounding_would_accept() -> None:
+    """A state exactly on the guard's boundary in floats but failing it exactly is braked."""
+    from fractions import Fraction
+
+    from control.model import relative_guard
+    from control.multi import relative_guard_robust
+
+    rng = np.random.default_rng(3)
+    found = 0
+    for _ in range(20000):
+        c, A, B, T = rng.uniform(0, 3), rng.uniform(0, 20), rng.uniform(1, 20), 1e-3
+        rhs = c * c + (A + B) * (A * T * T + 2 * T * c)
+        gap = rhs / (2 * B)  # on the boundary up to rounding
+        plain = 2 * B * gap >= rhs
+        exact = bool(relative_guard(*(Fraction(v) for v in (gap, c, A, B, T))))
+        if plain and not exact:
+            found += 1
+            assert not relative_guard_robust(gap, c, A, B, T)
+    assert found > 0  # the case exists, so the margin matters
