@@ -464,6 +464,7 @@ class CompiledLMCut(LMCut):
                         np.asarray(self.pre_count, dtype=np.int32))
         self._out = np.zeros(3 * n_ops + 2, dtype=dtype)
         self._free = np.zeros(n_ops, dtype=np.bool_)
+        self._packed = np.zeros((n_ops + 7) // 8, dtype=np.uint8)
         self._empty = np.zeros(0, dtype=dtype)
         self._memo: object | None = None
 
@@ -483,28 +484,29 @@ class CompiledLMCut(LMCut):
 
     def _run(self, state: int, parent: object, op: int) -> int:
         np = self._np
-        bits_le = np.unpackbits(np.frombuffer(state.to_bytes(self.nbytes, "little"),
-                                              dtype=np.uint8), bitorder="little")
-        facts = np.flatnonzero(bits_le[:self.nf]).astype(np.int32)
-        n = self._kernel(facts, parent, op, self.nf, len(self.op_pre), *self._arrays,
-                         self._out, self._free)
+        raw = np.frombuffer(state.to_bytes(self.nbytes, "little"), dtype=np.uint8)
+        n = self._kernel(raw, parent, op, self.nf, len(self.op_pre), *self._arrays,
+                         self._out, self._free, self._packed)
         if n < 0:
             self._memo = None
             self._lowering = -1
             return INF
         self._memo = self._out[:n].copy()
-        self._lowering = int.from_bytes(np.packbits(self._free, bitorder="little").tobytes(),
-                                        "little")
+        self._lowering = int.from_bytes(self._packed.tobytes(), "little")
         return int(self._out[0])
 
 
 def make_heuristic(name: HeuristicName, task: StripsTask) -> Heuristic:
     """Build the named heuristic for a task."""
-    from control.planning.lmcut_compiled import available
-
     table: dict[str, type[Heuristic]] = {"hff": HFF, "hadd": HAdd, "hmax": HMax,
-                                          "lmcut": CompiledLMCut if available() else LMCut,
-                                          "blind": Blind}
+                                          "lmcut": LMCut, "blind": Blind}
+    if name == "lmcut":
+        # Imported only here: numba costs about half a second of start-up, which greedy
+        # searches (timed with their start-up by the benchmark) must not pay.
+        from control.planning.lmcut_compiled import available
+
+        if available():
+            return CompiledLMCut(task)
     if name not in table:
         from hri.errors import ConfigError, choices
 

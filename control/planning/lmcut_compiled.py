@@ -38,15 +38,18 @@ def csr(rows: list[tuple[int, ...]] | list[list[int]]) -> tuple[np.ndarray, np.n
     return start, flat
 
 
-def _kernel(state: np.ndarray, parent: np.ndarray, op: int, nf: int, n_ops: int,
+def _kernel(state_bytes: np.ndarray, parent: np.ndarray, op: int, nf: int, n_ops: int,
             pre_s: np.ndarray, pre_i: np.ndarray, add_s: np.ndarray, add_i: np.ndarray,
             p2o_s: np.ndarray, p2o_i: np.ndarray, ach_s: np.ndarray, ach_i: np.ndarray,
-            goal: np.ndarray, pre_count: np.ndarray, out: np.ndarray, free: np.ndarray) -> int:
-    """LM-cut of `state` (fact ids) from `parent`'s memo without the cut holding `op`.
+            goal: np.ndarray, pre_count: np.ndarray, out: np.ndarray, free: np.ndarray,
+            packed: np.ndarray) -> int:
+    """LM-cut of a state from `parent`'s memo without the cut holding `op`.
 
-    Writes the memo of this evaluation into `out` (size >= 3 * n_ops + 2) and returns its
-    length, or -1 for a dead end; `free` (bool, n_ops) ends up marking the operators of all
-    its cuts. op < 0 or an empty parent memo: from scratch.
+    state_bytes: the state bitset as little-endian bytes (uint8). Writes the memo of this
+    evaluation into `out` (size >= 3 * n_ops + 2) and returns its length, or -1 for a dead
+    end; `free` (bool, n_ops) ends up marking the operators of all its cuts, and `packed`
+    (uint8, ceil(n_ops / 8)) holds the same as a little-endian bitset. op < 0 or an empty
+    parent memo: from scratch.
     """
     inf = 1 << 30
     free[:] = False
@@ -79,10 +82,17 @@ def _kernel(state: np.ndarray, parent: np.ndarray, op: int, nf: int, n_ops: int,
     cur = np.empty(nf + 1, dtype=np.int32)
     nxt = np.empty(nf + 1, dtype=np.int32)
     n_cur = 0
-    for f in state:
-        hmax[f] = 0
-        cur[n_cur] = f
-        n_cur += 1
+    for k in range(state_bytes.shape[0]):
+        byte = state_bytes[k]
+        b = 0
+        while byte:
+            if byte & 1:
+                f = 8 * k + b
+                hmax[f] = 0
+                cur[n_cur] = f
+                n_cur += 1
+            byte >>= 1
+            b += 1
     n_nxt = 0
     for o in range(n_ops):
         if pre_count[o] == 0:
@@ -151,6 +161,10 @@ def _kernel(state: np.ndarray, parent: np.ndarray, op: int, nf: int, n_ops: int,
             return -1
         if goal_cost == 0:
             out[0] = n_cuts
+            packed[:] = 0
+            for o in range(n_ops):
+                if free[o]:
+                    packed[o >> 3] |= np.uint8(1 << (o & 7))
             return w
         it += 1
         # Goal zone over zero-cost justification edges; costly achievers are candidates.

@@ -48,14 +48,44 @@ def _path(parents: dict[int, tuple[int, int]], state: int) -> tuple[int, ...]:
 
 
 class _Successors:
-    """Applicable operators and their successors: one mask test per operator."""
+    """Applicable operators and their successors, in operator-id order.
+
+    Each operator is filed under its precondition fact that the fewest operators require
+    (in blocks: on(x, y) for unstack, holding(x) for stack), so a state tests only the
+    operators filed under its own facts instead of all of them; the order stays that of the
+    operator ids, so searches break ties as before.
+    """
 
     def __init__(self, task: StripsTask) -> None:
-        self.ops = [(o, op.pre_mask, op.del_mask, op.add_mask)
-                    for o, op in enumerate(task.operators)]
+        nf = len(task.facts)
+        uses = [0] * nf
+        for op in task.operators:
+            for f in op.pre:
+                uses[f] += 1
+        self.by_fact: list[list[tuple[int, int, int, int]]] = [[] for _ in range(nf)]
+        self.always: list[tuple[int, int, int, int]] = []
+        for o, op in enumerate(task.operators):
+            entry = (o, op.pre_mask, op.del_mask, op.add_mask)
+            if op.pre:
+                self.by_fact[min(op.pre, key=lambda f: (uses[f], f))].append(entry)
+            else:
+                self.always.append(entry)
+        self.nbytes = (nf + 7) // 8
+        self.byte_bits = [tuple(i for i in range(8) if b >> i & 1) for b in range(256)]
 
     def __call__(self, state: int) -> list[tuple[int, int]]:
-        return [(o, (state & ~d) | a) for o, p, d, a in self.ops if state & p == p]
+        out = [(o, (state & ~d) | a) for o, p, d, a in self.always if state & p == p]
+        by_fact = self.by_fact
+        table = self.byte_bits
+        for k, byte in enumerate(state.to_bytes(self.nbytes, "little")):
+            if byte:
+                base = 8 * k
+                for i in table[byte]:
+                    for o, p, d, a in by_fact[base + i]:
+                        if state & p == p:
+                            out.append((o, (state & ~d) | a))
+        out.sort()
+        return out
 
 
 def greedy(task: StripsTask, h: Heuristic, should_stop: Callable[[], bool] = _never
