@@ -6,7 +6,8 @@ wall time. The comparable pyperplan
 configuration is greedy best-first search with hFF (`-s gbf -H hff`, eager, no preferred
 operators), matched by our `--search gbfs --heuristic hff`. Every plan of either planner is
 replayed on the lifted domain by our validator. An optional third column solves the blocks
-tasks of up to `--optimal-max-blocks` blocks optimally (A* + LM-cut).
+tasks of up to `--optimal-max-blocks` blocks optimally (A* + incremental LM-cut, compiled
+by Numba when it is installed).
 """
 
 from __future__ import annotations
@@ -187,6 +188,13 @@ def _count_objects(problem: Path) -> int:
     return len(parse_problem(problem, d).objects)
 
 
+def _lmcut_kind() -> str:
+    from control.planning.lmcut_compiled import available
+
+    return ("incremental, Numba kernel" if available()
+            else "incremental, pure Python (numba not installed)")
+
+
 def summarize_rows(rows: list[dict[str, Any]], args: argparse.Namespace) -> dict[str, Any]:
     """Totals, the speedup on commonly solved tasks and the target checks."""
     common = [r for r in rows if "pyperplan" in r and r["ours"]["solved"]
@@ -199,7 +207,7 @@ def summarize_rows(rows: list[dict[str, Any]], args: argparse.Namespace) -> dict
         "tasks": rows,
         "config": {"ours": f"{args.search} + {args.heuristic}",
                    "pyperplan": f"pyperplan=={PYPERPLAN_VERSION} gbf + hff (eager)",
-                   "optimal": "ours astar + lmcut", "limit_s": args.limit_s,
+                   "optimal": f"ours astar + lmcut ({_lmcut_kind()})", "limit_s": args.limit_s,
                    "seconds": "subprocess wall time, start-up included"},
         "solved": {"ours": sum(r["ours"]["solved"] for r in rows),
                    "pyperplan": sum(r.get("pyperplan", {}).get("solved", False) for r in rows),
