@@ -214,10 +214,6 @@ def test_lmcut_successors_outside_its_cuts_keep_the_estimate_as_a_lower_bound(
         assert lmcut(task.init) > 0 and lmcut.lowering_ops() != -1
 
 
-needs_numba = pytest.mark.skipif(not lmcut_compiled.available(),
-                                 reason="numba missing: the compiled LM-cut is not used")
-
-
 def _lmcut(task: StripsTask, impl: str, exact_cut: bool = False) -> LMCut:
     h = CompiledLMCut(task) if impl == "compiled" else LMCut(task)
     h.fast_cut = not exact_cut
@@ -243,7 +239,6 @@ def test_incremental_lmcut_from_a_parents_cuts_never_overestimates(seed: int, wh
 
 
 @needs_bench
-@needs_numba
 @settings(max_examples=10, deadline=None)
 @given(seed=st.integers(0, 10_000), which=st.sampled_from(["task01", "task04", "gripper"]))
 def test_compiled_incremental_lmcut_never_overestimates(seed: int, which: str) -> None:
@@ -291,10 +286,10 @@ def _check_incremental_lmcut(seed: int, which: str, impl: str, exact_cut: bool) 
 
 
 @needs_bench
-@needs_numba
-def test_the_lmcut_that_search_uses_is_the_compiled_one_when_numba_is_there() -> None:
+def test_search_uses_the_compiled_lmcut_exactly_when_numba_is_there() -> None:
+    # Without numba the kernel runs uncompiled (the tests above check it either way).
     task = ground(*load(BLOCKS, "task04"))
-    assert isinstance(make_heuristic("lmcut", task), CompiledLMCut)
+    assert isinstance(make_heuristic("lmcut", task), CompiledLMCut) == lmcut_compiled.available()
     # Same algorithm: from scratch on the initial state both find the same estimate.
     assert CompiledLMCut(task)(task.init) == LMCut(task)(task.init)
 

@@ -3,7 +3,8 @@
 The pure-Python `LMCut` in heuristics.py is the reference; this kernel runs its fast-cut
 variant on CSR arrays (operator -> preconditions/adds, fact -> operators/achievers), about
 20x faster per evaluation, which is what lets A* finish the 10-block tasks within a minute.
-Numba is optional: `available()` is False without it and LMCut stays pure Python.
+Numba is optional: `available()` is False without it and make_heuristic keeps the pure-Python
+LMCut (the kernel then still runs uncompiled, which the tests use).
 
 A memo (the cuts of one evaluation) is an int32 array [n_cuts, len_1, ops_1..., len_2, ...].
 """
@@ -252,10 +253,14 @@ _compiled: Any = None
 
 
 def kernel() -> Any:
-    """Return the jitted kernel (compiled on first use, cached on disk by Numba)."""
+    """Return the jitted kernel (compiled on first use, cached on disk by Numba).
+
+    Without Numba, the same function uncompiled (slow: tests only, so they check this
+    algorithm everywhere; make_heuristic then picks the pure-Python LMCut).
+    """
     global _compiled
     if _compiled is None:
-        _compiled = numba.njit(cache=True, nogil=True)(_kernel)
+        _compiled = numba.njit(cache=True, nogil=True)(_kernel) if _NUMBA else _kernel
     return _compiled
 
 
