@@ -184,7 +184,9 @@ def astar(task: StripsTask, h: Heuristic, should_stop: Callable[[], bool] = _nev
     bound is kept after evaluation (pathmax), which stays admissible. Ties on f go to lower
     h, then to the newest entry (LIFO), which shortens the final layer. With an admissible h
     the returned plan is optimal: a popped key never exceeds the optimal cost, and a goal's
-    g is at most its key.
+    g is at most its key. A state is evaluated from its recorded parent's `memo()` through
+    `h.evaluate_child` (LM-cut: incremental, from the parent's cuts); any admissible value
+    keeps this argument, so which parent it was does not matter.
     """
     succ = _Successors(task)
     h0 = h(task.init)
