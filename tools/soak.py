@@ -14,8 +14,11 @@ looped (``bounce``) at its recorded speed — and watches it from outside, as a 
 Per window (``--window-s``) it reports RSS per node and latency p50/p99. After the warm-up
 windows (imports, network and allocator pools settle) it fits, per node, RSS = a + b·t by least
 squares and reports the slope b [MiB/min] with its standard error and the noise (residual std);
-growth over the run "beyond noise" means b·duration > 3·noise and b > 3·se. The same fit is
-made of the windows' latency p99. The JSON is rewritten after every window, so an interrupted
+growth "beyond noise" means b·duration > 3·noise and b > 3·se. Caches that fill up and then
+hold (allocator pools, the network runtime's per-shape kernels, a node's bounded statistics
+windows) make the whole-run fit slope upwards, so the verdict is taken on the second half of
+the run (``rss_trend_second_half_mib``): a leak keeps its slope to the end. The same fits are
+made of the windows' latency p99. ``--analyse FILE`` recomputes these from a saved report. The JSON is rewritten after every window, so an interrupted
 soak still leaves its data. It stops by itself after ``--minutes`` (or on SIGINT/SIGTERM).
 
     nice -n 10 .venv/bin/python tools/soak.py --minutes 30 --json results/soak-30min.json
@@ -86,7 +89,16 @@ def main() -> int:
     parser.add_argument("--config", type=Path, default=None, metavar="CELL.toml",
                         help="cell configuration (default: built-in defaults)")
     parser.add_argument("--json", type=Path, default=None)
+    parser.add_argument("--analyse", type=Path, default=None, metavar="REPORT.json",
+                        help="only recompute the trends of a saved report (rewritten in place)")
     args = parser.parse_args()
+    if args.analyse is not None:
+        saved: dict[str, Any] = json.loads(args.analyse.read_text())
+        _finish(saved, None, None)
+        args.analyse.write_text(json.dumps(saved, indent=1) + "\n")
+        print(json.dumps({k: v for k, v in saved.items()
+                          if k not in ("windows", "rss_samples")}, indent=1))
+        return 0
     os.environ.setdefault("RERUN_ANALYTICS", "0")
     from hri.messages import SpeedCommand
     from hri.pipeline.config import CellConfig, load_cell_config
@@ -207,21 +219,29 @@ def _finish(report: dict[str, Any], sup: Any, sub: Any) -> None:
     windows = report["windows"]
     if not windows:
         return
+    nodes = list(report["nodes"])
     t_skip = windows[min(WARMUP_WINDOWS, len(windows) - 1)]["t_end_s"] - report["window_s"]
     samples = [s for s in report["rss_samples"] if s["t_s"] >= t_skip]
     t = np.array([s["t_s"] / 60.0 for s in samples])
-    report["rss_trend_mib"] = {n: trend(t, np.array([s[n] for s in samples], dtype=float))
-                               for n in sup.children}
+    half = t >= 0.5 * (t[0] + t[-1]) if len(t) else t.astype(bool)
+    rss = {n: np.array([s[n] for s in samples], dtype=float) for n in nodes}
+    report["rss_trend_mib"] = {n: trend(t, rss[n]) for n in nodes}
+    report["rss_trend_second_half_mib"] = {n: trend(t[half], rss[n][half]) for n in nodes}
+    report["rss_growing"] = [n for n in nodes
+                             if report["rss_trend_second_half_mib"][n]["beyond_noise"]]
     steady = windows[WARMUP_WINDOWS:] or windows
     tw = np.array([w["t_end_s"] / 60.0 for w in steady])
-    report["latency_p99_trend_ms"] = trend(tw, np.array([w["latency_ms"]["p99"]
-                                                         for w in steady], dtype=float))
+    p99 = np.array([w["latency_ms"]["p99"] for w in steady], dtype=float)
+    report["latency_p99_trend_ms"] = trend(tw, p99)
+    wh = tw >= 0.5 * (tw[0] + tw[-1])
+    report["latency_p99_trend_second_half_ms"] = trend(tw[wh], p99[wh])
     report["latency_ms_over_windows"] = {
         "p50_median": float(np.nanmedian([w["latency_ms"]["p50"] for w in steady])),
         "p99_median": float(np.nanmedian([w["latency_ms"]["p99"] for w in steady])),
         "p99_max": float(np.nanmax([w["latency_ms"]["p99"] for w in steady])),
     }
-    report["restarts"] = {n: c.exits for n, c in sup.children.items()}
+    if sup is not None:
+        report["restarts"] = {n: c.exits for n, c in sup.children.items()}
     if sub is not None:
         st = sub.stats()
         report["command_frames"] = {"received": st.received, "accepted": st.accepted,
