@@ -19,7 +19,8 @@ hold (allocator pools, the network runtime's per-shape kernels, a node's bounded
 windows) make the whole-run fit slope upwards, so the verdict is taken on the second half of
 the run (``rss_trend_second_half_mib``): a leak keeps its slope to the end. The same fits are
 made of the windows' latency p99. ``--analyse FILE`` recomputes these from a saved report.
-The JSON is rewritten after every window, so an interrupted soak still leaves its data. It stops by itself after ``--minutes`` (or on SIGINT/SIGTERM).
+The JSON is rewritten after every window, so an interrupted soak still leaves its data. It
+stops by itself after ``--minutes`` (or on SIGINT/SIGTERM).
 
     nice -n 10 .venv/bin/python tools/soak.py --minutes 30 --json results/soak-30min.json
 """
