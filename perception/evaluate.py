@@ -52,7 +52,7 @@ def make_estimator(options: RunOptions) -> PoseEstimator:
     cfg = options.config
     backend = make_backend(options.backend, intra_op_num_threads=options.threads,
                            precision=options.precision)
-    return PoseEstimator(backend, InputSize(cfg.input_width, cfg.input_height))
+    return PoseEstimator(backend, InputSize(cfg.input_width, cfg.input_height), flip=cfg.flip)
 
 
 def make_estimators(options: RunOptions) -> list[PoseEstimator]:
@@ -185,7 +185,7 @@ def config_json(options: RunOptions) -> dict[str, Any]:
     return {"backend": options.backend, "precision": options.precision,
             "threads": options.threads, "workers": options.workers,
             "image_height": c.image_height, "input_size": [c.input_width, c.input_height],
-            "schedule": c.schedule, "full_every": c.full_every,
+            "flip": c.flip, "schedule": c.schedule, "full_every": c.full_every,
             "kcf_scale": c.tracking.kcf_scale, "fragment_gate_px": c.fragment_gate_px}
 
 
@@ -208,6 +208,8 @@ def add_pipeline_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--input-size", type=int, nargs=2, default=(d.input_width,
                         d.input_height), metavar=("W", "H"),
                         help="largest network input [px], multiples of 8")
+    parser.add_argument("--flip", action=argparse.BooleanOptionalAction, default=d.flip,
+                        help="average the network over the input and its mirror (2x cost)")
     parser.add_argument("--schedule", choices=SCHEDULES, default=d.schedule,
                         help="network on every view each frame, or one view per frame")
     parser.add_argument("--full-every", type=int, default=d.full_every,
@@ -219,7 +221,7 @@ def options_from_args(args: argparse.Namespace) -> RunOptions:
     schedule: Schedule = args.schedule
     config = replace(PeopleConfig(), image_height=args.image_height,
                      input_width=args.input_size[0], input_height=args.input_size[1],
-                     schedule=schedule, full_every=args.full_every)
+                     flip=args.flip, schedule=schedule, full_every=args.full_every)
     return RunOptions(backend=args.backend, precision=args.precision, threads=args.threads,
                       workers=args.workers, config=config)
 

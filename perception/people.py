@@ -59,6 +59,7 @@ class PeopleConfig:
 
     image_height: working image height [px] (frames are resampled; 0 = native);
     input_width/input_height: the largest network input [px], multiples of 8;
+    flip: average the network's maps over the input and its mirror (2x network cost);
     schedule: network on every view each frame ("all") or on half of them in turn
     ("alternate": one of two views, two of four);
     full_every: frames between full-image network passes per view (new people);
@@ -77,6 +78,7 @@ class PeopleConfig:
     image_height: int = 480
     input_width: int = 208
     input_height: int = 368
+    flip: bool = False
     schedule: Schedule = "alternate"
     full_every: int = 30
     roi_margin: float = 0.15

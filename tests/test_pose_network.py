@@ -10,9 +10,16 @@ import numpy as np
 import pytest
 
 from hri.errors import InputDataError
-from perception.pose.backend import OnnxBackend, PoseBackend, TorchBackend, make_backend
-from perception.pose.estimator import InputSize, PoseEstimator
-from perception.pose.skeleton import CocoPart
+from perception.pose.backend import (
+    OnnxBackend,
+    OpenVinoBackend,
+    PoseBackend,
+    TorchBackend,
+    make_backend,
+)
+from perception.pose.decode import find_peaks
+from perception.pose.estimator import InputSize, PoseEstimator, mirrored_maps
+from perception.pose.skeleton import LIMB_PAF_CHANNELS, LIMBS, MIRRORED, CocoPart
 from perception.pose.types import Pose2D
 
 DATA = Path(__file__).parent / "data" / "pose2sim"
@@ -109,7 +116,7 @@ def test_roi_maps_keypoints_back_to_the_original_image(onnx_backend: OnnxBackend
 
 def test_make_backend_names_the_choices() -> None:
     with pytest.raises(InputDataError,
-                       match="unknown pose backend 'tf'; accepted: 'onnx', 'torch'"):
+                       match="unknown pose backend 'tf'; accepted: 'openvino', 'onnx', 'torch'"):
         make_backend("tf")  # type: ignore[arg-type]
     with pytest.raises(InputDataError, match="unknown ONNX model 'fp16'; accepted: 'fp32'"):
         OnnxBackend("fp16")  # type: ignore[arg-type]
@@ -150,3 +157,80 @@ def test_network_size_and_roi_are_checked(onnx_backend: OnnxBackend) -> None:
         estimator.estimate(image, roi=(70, 0, 90, 20))
     with pytest.raises(InputDataError, match="must be 4 finite numbers"):
         estimator.estimate(image, roi=(0, 0, float("nan"), 20))
+
+
+@pytest.fixture(scope="module")
+def openvino_f32() -> OpenVinoBackend:
+    return OpenVinoBackend("fp32", num_threads=2, precision="f32")
+
+
+@pytest.fixture(scope="module")
+def openvino_bf16() -> OpenVinoBackend:
+    return OpenVinoBackend("fp32", num_threads=2, precision="bf16")
+
+
+@pytest.mark.parametrize("name", FRAMES)
+def test_openvino_agrees_with_torch(name: str, torch_backend: TorchBackend,
+                                    openvino_f32: OpenVinoBackend,
+                                    openvino_bf16: OpenVinoBackend) -> None:
+    # two input shapes through the one dynamic-shape model
+    for size in ((208, 368), (184, 336)):
+        image = cv2.resize(load(name), size, interpolation=cv2.INTER_AREA)
+        heat_t, paf_t = torch_backend.infer(image)
+        heat_v, paf_v = openvino_f32.infer(image)
+        assert heat_t[:18].max() > 0.5
+        np.testing.assert_allclose(heat_v, heat_t, atol=1e-3, rtol=0)
+        np.testing.assert_allclose(paf_v, paf_t, atol=1e-3, rtol=0)
+        # bfloat16 convolutions (8-bit mantissa): measured max |diff| ~0.1 on these maps; every
+        # clear peak (> 0.5), what decoding uses, has a bf16 peak within a cell of it
+        heat_b, paf_b = openvino_bf16.infer(image)
+        assert np.abs(heat_b - heat_t).max() < 0.25 and np.abs(paf_b - paf_t).max() < 0.35
+        peaks_t, peaks_b = find_peaks(heat_t, 0.5), find_peaks(heat_b, 0.3)
+        assert len(peaks_t.part) >= 6
+        for part, xy in zip(peaks_t.part, peaks_t.xy, strict=True):
+            same = peaks_b.xy[peaks_b.part == part]
+            assert len(same), (name, int(part))
+            assert np.abs(same - xy).max(axis=1).min() <= 1.0, (name, int(part), xy)
+
+
+def test_openvino_options_are_checked() -> None:
+    with pytest.raises(InputDataError, match="unknown precision 'f16'; accepted: 'f32', 'bf16'"):
+        OpenVinoBackend(precision="f16")  # type: ignore[arg-type]
+    with pytest.raises(InputDataError, match="num_threads is 0"):
+        OpenVinoBackend(num_threads=0)
+
+
+def _corr(a: np.ndarray, b: np.ndarray) -> float:
+    return float(np.corrcoef(a.reshape(-1), b.reshape(-1))[0, 1])
+
+
+def test_mirrored_maps_match_the_network_on_the_mirrored_frame(
+        onnx_backend: OnnxBackend) -> None:
+    """The network is nearly mirror-equivariant: the maps of the mirrored frame, brought back
+    with the left/right channel swap and negated PAF x, match the frame's own maps; without
+    the swap (or without negating x) they match much worse, so the tables are right."""
+    image = cv2.resize(load("cam04_f080"), (208, 368), interpolation=cv2.INTER_AREA)
+    heat, paf = onnx_backend.infer(image)
+    heat_m, paf_m = onnx_backend.infer(np.ascontiguousarray(image[:, ::-1]))
+    back_heat, back_paf = mirrored_maps(heat_m, paf_m)
+    lr = [k for k in range(18) if MIRRORED[k] != k]
+    assert _corr(back_heat[lr], heat[lr]) > 0.8
+    no_swap = heat_m[:, :, ::-1]
+    assert _corr(back_heat[lr], heat[lr]) > _corr(no_swap[lr], heat[lr]) + 0.2
+    limb = [c for (a, b), pair in zip(LIMBS, LIMB_PAF_CHANNELS, strict=True)
+            if MIRRORED[a] != a or MIRRORED[b] != b for c in pair]
+    assert _corr(back_paf[limb], paf[limb]) > 0.7
+    x_not_negated = back_paf.copy()
+    x_not_negated[[p[0] for p in LIMB_PAF_CHANNELS]] *= -1
+    assert _corr(back_paf, paf) > _corr(x_not_negated, paf) + 0.3
+
+
+def test_flip_averaging_still_finds_the_people(onnx_backend: OnnxBackend) -> None:
+    name = "cam02_f050"
+    image = load(name)
+    plain = PoseEstimator(onnx_backend, SIZE).estimate(image)
+    flipped = PoseEstimator(onnx_backend, SIZE, flip=True).estimate(image)
+    for ref in (r for r in reference(name) if len(r) >= 10):
+        e_plain = min(median_error(p, ref) for p in plain.poses)
+        e_flip = min(median_error(p, ref) for p in flipped.poses)
+        assert e_flip < 0.02 * image.shape[0], (e_plain, e_flip)

@@ -16,7 +16,12 @@ import numpy as np
 from hri.errors import InputDataError
 from perception.pose.backend import PoseBackend, check_image
 from perception.pose.decode import DecodeParams, PersonParts, decode
-from perception.pose.skeleton import NET_STRIDE
+from perception.pose.skeleton import (
+    HEATMAP_MIRROR_SOURCE,
+    NET_STRIDE,
+    PAF_MIRROR_SIGN,
+    PAF_MIRROR_SOURCE,
+)
 from perception.pose.types import Detections2D, Pose2D, PoseTiming
 
 # Output cell (i, j) covers input pixels 8i..8i+7: training targets were drawn at full
@@ -75,13 +80,17 @@ def check_roi(roi: tuple[float, float, float, float], width: int,
 class PoseEstimator:
     """Multi-person 2D poses of one image with a chosen backend and input size.
 
-    clock: monotonic seconds used only to report the timing breakdown.
+    flip: also run the network on the mirrored input and average the two sets of maps (the
+    mirrored ones brought back: columns flipped, left/right channels swapped, PAF x negated) —
+    test-time augmentation that halves the network's left/right-asymmetric errors at twice
+    the cost; clock: monotonic seconds used only to report the timing breakdown.
     """
 
     def __init__(self, backend: PoseBackend, input_size: InputSize | None = None,
                  params: DecodeParams | None = None,
-                 clock: Callable[[], float] = time.perf_counter) -> None:
+                 clock: Callable[[], float] = time.perf_counter, *, flip: bool = False) -> None:
         self.backend = backend
+        self.flip = flip
         self.input_size = input_size if input_size is not None else InputSize(432, 368)
         self.params = params if params is not None else DecodeParams()
         self._clock = clock
@@ -98,7 +107,8 @@ class PoseEstimator:
         scale, net_w, net_h = self.input_size.fit(crop.shape[1], crop.shape[0])
         net_input, scale_xy = letterbox(crop, scale, net_w, net_h)
         t1 = self._clock()
-        heatmaps, pafs = self.backend.infer(net_input)
+        heatmaps, pafs = (flip_averaged(self.backend, net_input) if self.flip
+                          else self.backend.infer(net_input))
         t2 = self._clock()
         people = decode(heatmaps, pafs, self.params)
         poses = tuple(_to_image(p, scale_xy, box) for p in people)
@@ -108,6 +118,25 @@ class PoseEstimator:
         return Detections2D(poses=poses, image_size_px=(width, height), roi_px=box,
                             input_size_px=(net_w, net_h), timing=timing, stamp_s=stamp_s,
                             frame_id=frame_id, view=view)
+
+
+def flip_averaged(backend: PoseBackend, net_input: np.ndarray
+                  ) -> tuple[np.ndarray, np.ndarray]:
+    """Return maps (19, h, w), (38, h, w) averaged over the input and its horizontal mirror.
+
+    Input column x ↔ W − 1 − x is output cell j ↔ w − 1 − j exactly, as W = 8w and a cell's
+    centre is input pixel 8j + 3.5 (see CELL_CENTRE_PX).
+    """
+    heatmaps, pafs = backend.infer(net_input)
+    m_heat, m_paf = mirrored_maps(*backend.infer(np.ascontiguousarray(net_input[:, ::-1])))
+    return 0.5 * (heatmaps + m_heat), 0.5 * (pafs + m_paf)
+
+
+def mirrored_maps(heatmaps: np.ndarray, pafs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Return the maps of a mirrored image in the original image's columns and channels."""
+    sign = np.asarray(PAF_MIRROR_SIGN, dtype=pafs.dtype)[:, None, None]
+    return (heatmaps[list(HEATMAP_MIRROR_SOURCE), :, ::-1],
+            pafs[list(PAF_MIRROR_SOURCE), :, ::-1] * sign)
 
 
 def letterbox(image: np.ndarray, scale: float, net_w: int,

@@ -64,3 +64,22 @@ N_TREE_LIMBS: Final = 17  # LIMBS[17:] are the redundant shoulder-ear links
 # back-facing person sometimes gets (in the Balancing cam02 view, 10 of 25 frames disagree
 # with OpenPose's left/right), so multi-view association should try both labellings.
 MIRRORED: Final[tuple[int, ...]] = (0, 1, 5, 6, 7, 2, 3, 4, 11, 12, 13, 8, 9, 10, 15, 14, 17, 16)
+
+
+def _mirror_paf_maps() -> tuple[tuple[int, ...], tuple[float, ...]]:
+    # Mirroring an image maps limb (a, b) onto limb (M[a], M[b]) and negates the x component
+    # of its field: output channel c takes mirrored channel src[c] times sign[c].
+    src = [0] * N_PAF_CHANNELS
+    sign = [1.0] * N_PAF_CHANNELS
+    for (a, b), (cx, cy) in zip(LIMBS, LIMB_PAF_CHANNELS, strict=True):
+        mx, my = LIMB_PAF_CHANNELS[LIMBS.index((CocoPart(MIRRORED[a]), CocoPart(MIRRORED[b])))]
+        src[cx], sign[cx] = mx, -1.0
+        src[cy], sign[cy] = my, 1.0
+    return tuple(src), tuple(sign)
+
+
+# Maps of a horizontally mirrored image, brought back to the original's channels:
+# heatmap channel k <- MIRRORED[k] (background stays); PAF channel c <- PAF_MIRROR_SOURCE[c]
+# times PAF_MIRROR_SIGN[c] (after flipping the maps' columns).
+HEATMAP_MIRROR_SOURCE: Final[tuple[int, ...]] = (*MIRRORED, N_PARTS)
+PAF_MIRROR_SOURCE, PAF_MIRROR_SIGN = _mirror_paf_maps()
