@@ -23,7 +23,7 @@ import numpy as np
 
 from hri.errors import InputDataError
 from hri.messages import KEYPOINT_NAMES, Skeleton3D
-from perception.people import SCHEDULES, STAGES, PeopleConfig, PeoplePipeline, Schedule
+from perception.people import PROFILES, SCHEDULES, STAGES, PeopleConfig, PeoplePipeline
 from perception.pose.backend import BACKENDS, PRECISIONS, BackendName, Precision, make_backend
 from perception.pose.estimator import InputSize, PoseEstimator
 from perception.recording import TRC_TO_COCO18, Recording, open_recording
@@ -182,7 +182,8 @@ def _score(rec: Recording, pipe: PeoplePipeline, options: RunOptions, start: int
 def config_json(options: RunOptions) -> dict[str, Any]:
     """Return the configuration of a run as JSON (the same dict in eval and bench results)."""
     c = options.config
-    return {"backend": options.backend, "precision": options.precision,
+    return {"profile": next((n for n, p in PROFILES.items() if p == c), "custom"),
+            "backend": options.backend, "precision": options.precision,
             "threads": options.threads, "workers": options.workers,
             "image_height": c.image_height, "input_size": [c.input_width, c.input_height],
             "flip": c.flip, "schedule": c.schedule, "full_every": c.full_every,
@@ -193,9 +194,14 @@ def config_json(options: RunOptions) -> dict[str, Any]:
 
 
 def add_pipeline_arguments(parser: argparse.ArgumentParser) -> None:
-    """Options that build the pipeline (shared by `hri eval perception` and the benchmark)."""
-    d = PeopleConfig()
+    """Options that build the pipeline (shared by `hri eval perception` and the benchmark).
+
+    `--profile` picks a measured operating point (`perception.people.PROFILES`); the other
+    options, when given, override its fields.
+    """
     r = RunOptions()
+    parser.add_argument("--profile", choices=tuple(PROFILES), default="fast",
+                        help="operating point: fast (rate) or accurate (4x network cost)")
     parser.add_argument("--backend", choices=BACKENDS, default=r.backend)
     parser.add_argument("--precision", choices=PRECISIONS, default=r.precision,
                         help="OpenVINO inference precision (bf16 where the CPU has it)")
@@ -203,27 +209,31 @@ def add_pipeline_arguments(parser: argparse.ArgumentParser) -> None:
                         help="network threads per worker (default 1)")
     parser.add_argument("--workers", type=int, default=2,
                         help="worker threads running views' network passes in parallel")
-    parser.add_argument("--image-height", type=int, default=d.image_height,
-                        help=f"working image height [px] (default {d.image_height}; 0 native)")
-    parser.add_argument("--input-size", type=int, nargs=2, default=(d.input_width,
-                        d.input_height), metavar=("W", "H"),
+    parser.add_argument("--image-height", type=int, default=None,
+                        help="working image height [px] (0 native; default from the profile)")
+    parser.add_argument("--input-size", type=int, nargs=2, default=None, metavar=("W", "H"),
                         help="largest network input [px], multiples of 8")
-    parser.add_argument("--flip", action=argparse.BooleanOptionalAction, default=d.flip,
+    parser.add_argument("--flip", action=argparse.BooleanOptionalAction, default=None,
                         help="average the network over the input and its mirror (2x cost)")
-    parser.add_argument("--schedule", choices=SCHEDULES, default=d.schedule,
+    parser.add_argument("--schedule", choices=SCHEDULES, default=None,
                         help="network on every view each frame, or one view per frame")
-    parser.add_argument("--full-every", type=int, default=d.full_every,
+    parser.add_argument("--full-every", type=int, default=None,
                         help="frames between full-image network passes per view")
 
 
 def options_from_args(args: argparse.Namespace) -> RunOptions:
     """RunOptions from the parsed options of `add_pipeline_arguments`."""
-    schedule: Schedule = args.schedule
-    config = replace(PeopleConfig(), image_height=args.image_height,
-                     input_width=args.input_size[0], input_height=args.input_size[1],
-                     flip=args.flip, schedule=schedule, full_every=args.full_every)
+    base = PROFILES[args.profile]
+    changes: dict[str, Any] = {}
+    if args.image_height is not None:
+        changes["image_height"] = args.image_height
+    if args.input_size is not None:
+        changes["input_width"], changes["input_height"] = args.input_size
+    for name in ("flip", "schedule", "full_every"):
+        if getattr(args, name) is not None:
+            changes[name] = getattr(args, name)
     return RunOptions(backend=args.backend, precision=args.precision, threads=args.threads,
-                      workers=args.workers, config=config)
+                      workers=args.workers, config=replace(base, **changes))
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

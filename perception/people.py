@@ -106,6 +106,16 @@ class PeopleConfig:
                                  "min_views_new >= 2 are required")
 
 
+ProfileName = Literal["fast", "accurate"]
+# Two measured operating points of the same network (README performance table):
+# fast: one view's network pass per frame in turn at 208x368 — the rate;
+# accurate: every view each frame at 288x512 with flip averaging — the accuracy (4x the cost).
+PROFILES: dict[ProfileName, PeopleConfig] = {
+    "fast": PeopleConfig(),
+    "accurate": PeopleConfig(input_width=288, input_height=512, flip=True, schedule="all"),
+}
+
+
 @dataclass(frozen=True)
 class PeopleResult:
     """The output of one frame: every published person, the subject's id, where time went.
