@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import time
 from abc import ABC, abstractmethod
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, ClassVar
 
@@ -31,6 +31,7 @@ from perception.triangulation import triangulate
 
 if TYPE_CHECKING:
     from perception.evaluate import RunOptions
+    from perception.pose.estimator import PoseEstimator
 
 FloatArray = NDArray[np.float64]
 
@@ -71,6 +72,7 @@ class NetworkDetector(Detector):
         from perception.evaluate import make_estimator
 
         self._estimator = make_estimator(run_options(cfg))
+        warm_up([self._estimator], cfg)
 
     def detect(self, item: SourceItem) -> dict[str, ViewKeypoints]:
         """Run the network on each view (the whole image; ROI tracking is `perception.people`'s)."""
@@ -126,7 +128,9 @@ class TrackingDetector(Detector):
         # its Kalman state must outlive that gap or every track restarts each frame.
         gap_s = cfg.every / max(frame_rate_hz, 1e-9)
         options = run_options(cfg, frame_gap_s=gap_s, n_views=len(rig.names))
-        self.pipeline = PeoplePipeline(rig, make_estimators(options), options.config)
+        estimators = make_estimators(options)
+        warm_up(estimators, cfg)
+        self.pipeline = PeoplePipeline(rig, estimators, options.config)
         self.last: SkeletonSet | None = None
 
     def detect(self, item: SourceItem) -> dict[str, ViewKeypoints]:
@@ -143,6 +147,19 @@ class TrackingDetector(Detector):
         if result.skipped:
             raise InputDataError(f"the tracking stage skipped the frame: {result.skipped}")
         return out
+
+
+def warm_up(estimators: Sequence[PoseEstimator], cfg: PerceptionConfig) -> None:
+    """Run each estimator once, one after the other, before they may run in parallel.
+
+    OpenVINO's Python binding initialises a static on the first access to a tensor's data;
+    two pool threads getting there at once deadlock (one holds the interpreter lock and waits
+    for the static's guard, the other holds the guard and waits for the lock: `hri bench e2e
+    --mode threads` hung for good in ``update_tensor``). Once done by one thread it is safe.
+    """
+    blank = np.zeros((cfg.input_height, cfg.input_width, 3), dtype=np.uint8)
+    for est in estimators:
+        est.estimate(blank)
 
 
 def run_options(cfg: PerceptionConfig, frame_gap_s: float | None = None,
