@@ -402,13 +402,24 @@ class PeoplePipeline:
     def _run_network(self, images: Mapping[str, NDArray[np.uint8]],
                      jobs: Sequence[tuple[str, tuple[float, float, float, float] | None]]
                      ) -> dict[str, Detections2D]:
-        """Pose network on each (view, roi); views run in parallel with several estimators."""
+        """Pose network on each (view, roi); views run in parallel with several estimators.
+
+        Job i goes to estimator i mod n, and each estimator runs its jobs one after the other:
+        an estimator is never used by two threads at once (an OpenVINO infer request refuses
+        that, "Infer Request is busy").
+        """
         if self._pool is None or len(jobs) < 2:
             return {name: self.estimators[0].estimate(images[name], roi) for name, roi in jobs}
-        futures = {name: self._pool.submit(self.estimators[i % len(self.estimators)].estimate,
-                                           images[name], roi)
-                   for i, (name, roi) in enumerate(jobs)}
-        return {name: f.result() for name, f in futures.items()}
+        n = min(len(self.estimators), len(jobs))
+
+        def run_share(k: int) -> dict[str, Detections2D]:
+            est = self.estimators[k]
+            return {name: est.estimate(images[name], roi) for name, roi in jobs[k::n]}
+
+        out: dict[str, Detections2D] = {}
+        for f in [self._pool.submit(run_share, k) for k in range(n)]:
+            out.update(f.result())
+        return {name: out[name] for name, _ in jobs}
 
     def close(self) -> None:
         """Stop the worker threads (if any)."""

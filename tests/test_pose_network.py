@@ -234,3 +234,27 @@ def test_flip_averaging_still_finds_the_people(onnx_backend: OnnxBackend) -> Non
         e_plain = min(median_error(p, ref) for p in plain.poses)
         e_flip = min(median_error(p, ref) for p in flipped.poses)
         assert e_flip < 0.02 * image.shape[0], (e_plain, e_flip)
+
+
+def test_two_openvino_backends_run_side_by_side_from_their_first_call() -> None:
+    """Two worker threads, fresh backends, varying ROI shapes: every call returns (a deadlock
+    in the binding on first use was seen without the warm-up inference)."""
+    import threading
+
+    backends = [OpenVinoBackend(num_threads=1) for _ in range(2)]
+    done = [0, 0]
+
+    def work(k: int) -> None:
+        rng = np.random.default_rng(k)
+        for _ in range(10):
+            h, w = 8 * int(rng.integers(8, 40)), 8 * int(rng.integers(8, 26))
+            heat, _ = backends[k].infer((rng.random((h, w, 3)) * 255).astype(np.uint8))
+            assert heat.shape == (19, h // 8, w // 8)
+            done[k] += 1
+
+    threads = [threading.Thread(target=work, args=(k,), daemon=True) for k in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(timeout=120)
+    assert done == [10, 10]

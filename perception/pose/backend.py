@@ -170,6 +170,10 @@ class OpenVinoBackend(PoseBackend):
         self._outputs = (compiled.output("heatmaps"), compiled.output("pafs"))
         self._request = compiled.create_infer_request()
         self.model_path = path
+        # One inference now: two threads touching a fresh request's tensors for the first time
+        # at once can deadlock in OpenVINO's Python binding (seen with two workers' first
+        # frames); after a first use they run side by side.
+        self._run(np.zeros((1, 2 * NET_STRIDE, 2 * NET_STRIDE, 3), dtype=np.float32))
 
     def _run(self, image_nhwc: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         result = self._request.infer({0: image_nhwc})
