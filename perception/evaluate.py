@@ -52,7 +52,8 @@ def make_estimator(options: RunOptions) -> PoseEstimator:
     cfg = options.config
     backend = make_backend(options.backend, intra_op_num_threads=options.threads,
                            precision=options.precision)
-    return PoseEstimator(backend, InputSize(cfg.input_width, cfg.input_height), flip=cfg.flip)
+    return PoseEstimator(backend, InputSize(cfg.input_width, cfg.input_height,
+                                            step=cfg.input_step), flip=cfg.flip)
 
 
 def make_estimators(options: RunOptions) -> list[PoseEstimator]:

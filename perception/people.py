@@ -59,6 +59,8 @@ class PeopleConfig:
 
     image_height: working image height [px] (frames are resampled; 0 = native);
     input_width/input_height: the largest network input [px], multiples of 8;
+    input_step: the network input of a crop is rounded up to multiples of this [px] (few
+    distinct shapes: bounded runtime caches, no recompilation stalls);
     flip: average the network's maps over the input and its mirror (2x network cost);
     schedule: network on every view each frame ("all") or on half of them in turn
     ("alternate": one of two views, two of four);
@@ -78,6 +80,7 @@ class PeopleConfig:
     image_height: int = 480
     input_width: int = 208
     input_height: int = 368
+    input_step: int = 32
     flip: bool = False
     schedule: Schedule = "alternate"
     full_every: int = 30
@@ -112,7 +115,9 @@ ProfileName = Literal["fast", "accurate"]
 # accurate: every view each frame at 288x512 with flip averaging — the accuracy (4x the cost).
 PROFILES: dict[ProfileName, PeopleConfig] = {
     "fast": PeopleConfig(),
-    "accurate": PeopleConfig(input_width=288, input_height=512, flip=True, schedule="all"),
+    # every view each frame: a box may miss twice as many network passes for the same time
+    "accurate": PeopleConfig(input_width=288, input_height=512, flip=True, schedule="all",
+                             tracking=TrackingParams(max_misses=10)),
 }
 
 

@@ -133,6 +133,7 @@ class OnnxBackend(PoseBackend):
 
 
 Precision = Literal["f32", "bf16"]
+RUNTIME_CACHE_SHAPES = 160  # >= every shape a 288x512 box makes in steps of 32 px
 PRECISIONS: tuple[Precision, ...] = ("f32", "bf16")
 
 
@@ -165,6 +166,9 @@ class OpenVinoBackend(PoseBackend):
             "PERFORMANCE_HINT": "LATENCY",
             "NUM_STREAMS": 1,
             "ENABLE_CPU_PINNING": False,
+            # The plugin keeps compiled kernels per input shape; ROI crops give many shapes,
+            # and unbounded that grew to ~800 MB over 400 shapes (measured): bound it.
+            "CPU_RUNTIME_CACHE_CAPACITY": RUNTIME_CACHE_SHAPES,
         })
         self.precision_used = str(compiled.get_property("INFERENCE_PRECISION_HINT"))
         self._outputs = (compiled.output("heatmaps"), compiled.output("pafs"))

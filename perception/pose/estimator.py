@@ -34,15 +34,18 @@ class InputSize:
     """Largest network input [px]; both multiples of 8.
 
     With `shrink`, the input is cut down to the image's aspect ratio (rounded up to a multiple
-    of 8) instead of padding the whole box: a portrait frame in a 432x368 box runs at 208x368.
+    of `step` px, itself a multiple of 8) instead of padding the whole box: a portrait frame
+    in a 432x368 box runs at 208x368. A coarser step gives fewer distinct input shapes (each
+    new shape costs the runtime a kernel compilation and memory).
     """
 
     width: int
     height: int
     shrink: bool = True
+    step: int = NET_STRIDE
 
     def __post_init__(self) -> None:
-        for name, v in (("width", self.width), ("height", self.height)):
+        for name, v in (("width", self.width), ("height", self.height), ("step", self.step)):
             if v <= 0 or v % NET_STRIDE:
                 raise InputDataError(
                     f"input {name} {v} px must be a positive multiple of {NET_STRIDE}")
@@ -52,13 +55,13 @@ class InputSize:
         scale = min(self.width / width, self.height / height)
         if not self.shrink:
             return scale, self.width, self.height
-        net_w = min(self.width, _round_up(width * scale))
-        net_h = min(self.height, _round_up(height * scale))
+        net_w = min(self.width, _round_up(width * scale, self.step))
+        net_h = min(self.height, _round_up(height * scale, self.step))
         return scale, net_w, net_h
 
 
-def _round_up(v: float) -> int:
-    return max(NET_STRIDE, int(np.ceil(v / NET_STRIDE - 1e-9)) * NET_STRIDE)
+def _round_up(v: float, step: int) -> int:
+    return max(step, int(np.ceil(v / step - 1e-9)) * step)
 
 
 def check_roi(roi: tuple[float, float, float, float], width: int,
