@@ -124,15 +124,22 @@ def build_profile(eval_result: Mapping[str, Any], e2e_result: Mapping[str, Any] 
     if e2e_result is not None:
         stages = e2e_result.get("stages_ms", {})
         try:
-            p50 = sum(float(stages[s]["p50"]) for s in ("perception", "safety")) * 1e-3
-            p99 = sum(float(stages[s]["p99"]) for s in ("perception", "safety")) * 1e-3
-            n_in = int(e2e_result["frames_in"])
+            # the age of what the controller sees: camera frame → hitboxes at the controller
+            # (stages the bench reports; a sum of p99s is a conservative p99)
+            parts = [s for s in ("frame_age", "perception", "safety", "to_controller")
+                     if s in stages] if "perception" in stages else ["perception", "safety"]
+            p50 = sum(float(stages[s]["p50"]) for s in parts) * 1e-3
+            p99 = sum(float(stages[s]["p99"]) for s in parts) * 1e-3
+            n_in = (int(e2e_result["frames_in"]) if "frames_in" in e2e_result else
+                    int(e2e_result["frames_taken"]) + int(e2e_result["frames_dropped_stale"])
+                    + int(e2e_result.get("frames_unreadable", 0)))
             n_out = int(e2e_result["latency_ms"]["n"])
         except (KeyError, TypeError, ValueError) as exc:
             raise InputDataError(f"the e2e JSON lacks stages_ms.perception/safety p50/p99, "
-                                 f"frames_in or latency_ms.n: {exc}") from exc
+                                 f"frames_taken/frames_dropped_stale (or frames_in) or "
+                                 f"latency_ms.n: {exc}") from exc
         miss = max(0.0, 1.0 - n_out / max(n_in, 1))
-        latency = {"source": "hri bench e2e: stages perception + safety",
+        latency = {"source": "hri bench e2e: stages " + " + ".join(parts),
                    "rate_hz": float(e2e_result.get("input_hz", 30.0))}
     else:
         rate = float(eval_result.get("rate_hz") or 30.0)
