@@ -1,4 +1,4 @@
-"""Pose network: ONNX Runtime vs torch per input size, PAF grouping cost, int8 trade-off.
+"""Pose network: OpenVINO (f32, bf16) vs ONNX Runtime vs torch per size, grouping, int8.
 
 Runs on the real Pose2Sim frames in tests/data/pose2sim (BSD-3). Network times are per call
 with the chosen intra-op threads; grouping is timed on the network output of the same frames.
@@ -26,6 +26,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--threads", type=int, default=2, help="ONNX Runtime intra-op threads")
     parser.add_argument("--repeats", type=int, default=20, help="timed calls per size")
     parser.add_argument("--no-torch", action="store_true", help="skip the torch reference")
+    parser.add_argument("--no-openvino", action="store_true", help="skip the OpenVINO backend")
     parser.add_argument("--opt-levels", action="store_true",
                         help="also time each ONNX Runtime graph optimisation level")
     parser.add_argument("--int8", action="store_true",
@@ -100,7 +101,7 @@ def _int8_model(src: Path, out: Path, calib: list[np.ndarray]) -> None:
 
 def run(args: argparse.Namespace) -> dict[str, Any]:
     """Time the backends and grouping; JSON-ready result."""
-    from perception.pose.backend import ONNX_PATHS, OnnxBackend, TorchBackend
+    from perception.pose.backend import ONNX_PATHS, OnnxBackend, OpenVinoBackend, TorchBackend
     from perception.pose.decode import DecodeParams, decode
     from perception.pose.estimator import InputSize, PoseEstimator
 
@@ -110,6 +111,9 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     sizes = [tuple(int(v) for v in s.split("x")) for s in args.sizes.split(",")]
     onnx = OnnxBackend("fp32", intra_op_num_threads=args.threads)
     torch_backend = None if args.no_torch else TorchBackend()
+    openvino = {} if args.no_openvino else {
+        p: OpenVinoBackend("fp32", num_threads=args.threads, precision=p)
+        for p in ("f32", "bf16")}
     result: dict[str, Any] = {"threads": args.threads, "frames": len(frames), "sizes": {},
                               "load_average_1min": _load_average()}
     for w, h in sizes:
@@ -118,6 +122,14 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
         entry: dict[str, Any] = {
             "onnx_ms": summarize(_time_calls(onnx.infer, x, args.repeats, cpu), 1e3),
             "onnx_cpu_ms": summarize(cpu, 1e3)}
+        for precision, backend in openvino.items():
+            ov_cpu: list[float] = []
+            entry[f"openvino_{precision}_ms"] = summarize(
+                _time_calls(backend.infer, x, args.repeats, ov_cpu), 1e3)
+            entry[f"openvino_{precision}_cpu_ms"] = summarize(ov_cpu, 1e3)
+            entry[f"onnx_over_openvino_{precision}_cpu"] = (
+                entry["onnx_cpu_ms"]["median"] / entry[f"openvino_{precision}_cpu_ms"]["median"])
+            entry[f"openvino_{precision}_used"] = backend.precision_used
         if torch_backend is not None:
             torch_cpu: list[float] = []
             entry["torch_ms"] = summarize(

@@ -170,7 +170,7 @@ class OpenVinoBackend(PoseBackend):
             # and unbounded that grew to ~800 MB over 400 shapes (measured): bound it.
             "CPU_RUNTIME_CACHE_CAPACITY": RUNTIME_CACHE_SHAPES,
         })
-        self.precision_used = str(compiled.get_property("INFERENCE_PRECISION_HINT"))
+        self.precision_used = str(compiled.get_property("INFERENCE_PRECISION_HINT").to_string())
         self._outputs = (compiled.output("heatmaps"), compiled.output("pafs"))
         self._request = compiled.create_infer_request()
         self.model_path = path
