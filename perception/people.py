@@ -70,6 +70,8 @@ class PeopleConfig:
     min_keypoints: valid 3D keypoints a group needs to update or start a track;
     max_body_radius_m: a keypoint farther than this from the median of its person's keypoints
     is a mismatch (a limb of someone else, a left/right swap) and is dropped;
+    bone_gate: drop a keypoint that makes a limb segment longer or shorter than any human's
+    (`BONES`);
     fix_left_right: swap a view's left/right limb labels when the swap fits the track better;
     fragment_gate_px: a tracked person's missing parts are taken from other (untracked)
     detections of the view within this distance [px] of the track's prediction (0 = off);
@@ -88,6 +90,7 @@ class PeopleConfig:
     min_views_new: int = 2
     min_keypoints: int = 6
     max_body_radius_m: float = 1.2
+    bone_gate: bool = True
     fix_left_right: bool = True
     fragment_gate_px: float = 12.0
     depth_rel_std: float = 0.02
@@ -167,6 +170,48 @@ def plausible(tri: Triangulated, max_radius_m: float) -> Triangulated:
     if not far.any():
         return tri
     valid = tri.valid & ~far
+    return replace(tri, valid=valid, points=np.where(valid[:, None], tri.points, 0.0),
+                   covariance=np.where(valid[:, None, None], tri.covariance, np.eye(3)),
+                   inliers=tri.inliers & valid[None, :],
+                   confidence=np.where(valid, tri.confidence, 0.0))
+
+
+# Limb segments (COCO-18 indices) and the range of their length in adults [m], generous at
+# both ends (anthropometric tables give upper arm ≈ 0.19·stature, forearm ≈ 0.15, thigh ≈ 0.25,
+# shank ≈ 0.25, shoulder width ≈ 0.26 for statures 1.5–2.0 m; keypoints are not joint centres,
+# so ±40 % more): a triangulated segment outside its range holds a mismatched keypoint.
+BONES: tuple[tuple[int, int, float, float], ...] = (
+    (2, 3, 0.15, 0.50), (3, 4, 0.12, 0.45), (5, 6, 0.15, 0.50), (6, 7, 0.12, 0.45),
+    (8, 9, 0.22, 0.70), (9, 10, 0.22, 0.70), (11, 12, 0.22, 0.70), (12, 13, 0.22, 0.70),
+    (2, 5, 0.18, 0.60), (8, 11, 0.10, 0.50), (1, 2, 0.08, 0.35), (1, 5, 0.08, 0.35),
+)
+
+
+def bones_plausible(tri: Triangulated) -> Triangulated:
+    """Drop keypoints that make limb segments longer or shorter than any human's.
+
+    For each segment outside its range (`BONES`), of its two keypoints the one that breaks
+    more segments goes (the less confident one on a tie).
+    """
+    bad = np.zeros(len(tri.valid), dtype=np.int64)
+    broken: list[tuple[int, int]] = []
+    for a, b, lo, hi in BONES:
+        if tri.valid[a] and tri.valid[b]:
+            length = float(np.linalg.norm(tri.points[a] - tri.points[b]))
+            if not lo <= length <= hi:
+                bad[a] += 1
+                bad[b] += 1
+                broken.append((a, b))
+    if not broken:
+        return tri
+    drop = np.zeros(len(tri.valid), dtype=bool)
+    for a, b in broken:
+        if drop[a] or drop[b]:
+            continue
+        key_a = (bad[a], -tri.confidence[a])
+        key_b = (bad[b], -tri.confidence[b])
+        drop[a if key_a > key_b else b] = True
+    valid = tri.valid & ~drop
     return replace(tri, valid=valid, points=np.where(valid[:, None], tri.points, 0.0),
                    covariance=np.where(valid[:, None, None], tri.covariance, np.eye(3)),
                    inliers=tri.inliers & valid[None, :],
@@ -373,6 +418,8 @@ class PeoplePipeline:
                                           cfg.depth_rel_std, cfg.triangulation.sigma_px)
             assert tri is not None
             tri = plausible(tri, cfg.max_body_radius_m)
+            if cfg.bone_gate:
+                tri = bones_plausible(tri)
             if int(tri.valid.sum()) < cfg.min_keypoints:
                 continue
             fused.append((g.track_id, tri, len(vs)))

@@ -16,10 +16,12 @@ from perception.association import Observation
 from perception.calibration import CameraModel
 from perception.evaluate import RunOptions, make_estimators
 from perception.people import (
+    BONES,
     PeopleConfig,
     PeoplePipeline,
     PeopleResult,
     Tracks3D,
+    bones_plausible,
     fill_from_depth,
     look_at_point,
 )
@@ -229,3 +231,44 @@ def test_single_view_keypoints_take_depth_from_the_depth_map() -> None:
     again = fill_from_depth(got, cam, Observation(uv, np.ones(18)), depth, 0.02, 1.0)
     assert again.valid.tolist() == got.valid.tolist()
     np.testing.assert_array_equal(again.points, got.points)
+
+
+def _reference_skeleton() -> Triangulated:
+    """The Balancing reference skeleton of frame 0 as a triangulation (COCO-18 order)."""
+    rec = open_recording(REC, views=VIEWS)
+    names, ref = rec.reference_world()
+    pts = np.zeros((len(KEYPOINT_NAMES), 3))
+    valid = np.zeros(len(KEYPOINT_NAMES), dtype=bool)
+    for trc, coco in TRC_TO_COCO18.items():
+        if trc in names and np.isfinite(ref[0, names.index(trc)]).all():
+            k = KEYPOINT_NAMES.index(coco)
+            pts[k], valid[k] = ref[0, names.index(trc)], True
+    n = len(valid)
+    return Triangulated(points=pts, covariance=np.tile(np.eye(3) * 1e-4, (n, 1, 1)),
+                        valid=valid, inliers=np.tile(valid, (2, 1)),
+                        reproj_px=np.zeros((2, n)), confidence=np.where(valid, 0.8, 0.0))
+
+
+def test_a_real_skeleton_keeps_every_segment() -> None:
+    tri = _reference_skeleton()
+    checked = [(a, b) for a, b, _, _ in BONES if tri.valid[a] and tri.valid[b]]
+    assert len(checked) >= 8  # the reference defines most segments
+    out = bones_plausible(tri)
+    np.testing.assert_array_equal(out.valid, tri.valid)
+
+
+def test_a_keypoint_from_someone_else_breaks_its_segments_and_goes() -> None:
+    tri = _reference_skeleton()
+    r_wrist = KEYPOINT_NAMES.index("r_wrist")
+    r_elbow = KEYPOINT_NAMES.index("r_elbow")
+    assert tri.valid[r_wrist] and tri.valid[r_elbow]
+    moved = tri.points.copy()
+    moved[r_wrist] += np.array([1.2, 0.0, 0.0])  # a forearm of over a metre
+    out = bones_plausible(replace(tri, points=moved))
+    assert not out.valid[r_wrist] and out.valid[r_elbow]
+    assert out.valid.sum() == tri.valid.sum() - 1
+    # an elbow that breaks both of its segments goes, not the wrist or the shoulder
+    moved = tri.points.copy()
+    moved[r_elbow] += np.array([0.0, 0.0, 0.9])
+    out = bones_plausible(replace(tri, points=moved))
+    assert not out.valid[r_elbow] and out.valid[r_wrist]
