@@ -47,6 +47,7 @@ from perception.tracking import TrackingParams, ViewTracker, union_box
 from perception.triangulation import Triangulated, TriangulationParams, triangulate
 
 FloatArray = NDArray[np.float64]
+BoolArray = NDArray[np.bool_]
 Schedule = Literal["all", "alternate"]
 SCHEDULES: tuple[Schedule, ...] = ("all", "alternate")
 STAGES = ("resize", "tracking", "network", "grouping", "association", "triangulation",
@@ -169,7 +170,11 @@ def plausible(tri: Triangulated, max_radius_m: float) -> Triangulated:
     far = tri.valid & (np.linalg.norm(tri.points - centre, axis=1) > max_radius_m)
     if not far.any():
         return tri
-    valid = tri.valid & ~far
+    return _keep(tri, tri.valid & ~far)
+
+
+def _keep(tri: Triangulated, valid: BoolArray) -> Triangulated:
+    """Return tri with only `valid` keypoints (the others zeroed, as invalid ones are)."""
     return replace(tri, valid=valid, points=np.where(valid[:, None], tri.points, 0.0),
                    covariance=np.where(valid[:, None, None], tri.covariance, np.eye(3)),
                    inliers=tri.inliers & valid[None, :],
@@ -211,11 +216,7 @@ def bones_plausible(tri: Triangulated) -> Triangulated:
         key_a = (bad[a], -tri.confidence[a])
         key_b = (bad[b], -tri.confidence[b])
         drop[a if key_a > key_b else b] = True
-    valid = tri.valid & ~drop
-    return replace(tri, valid=valid, points=np.where(valid[:, None], tri.points, 0.0),
-                   covariance=np.where(valid[:, None, None], tri.covariance, np.eye(3)),
-                   inliers=tri.inliers & valid[None, :],
-                   confidence=np.where(valid, tri.confidence, 0.0))
+    return _keep(tri, tri.valid & ~drop)
 
 
 def fill_from_depth(tri: Triangulated | None, cam: CameraModel, obs: Observation,
