@@ -89,6 +89,7 @@ def _score(rec: Recording, pipe: PeoplePipeline, options: RunOptions, start: int
 
     errors: list[np.ndarray] = []  # (12,) per found frame, NaN for joints not valid
     deltas: list[np.ndarray] = []  # (12, 3) estimate − reference [m]
+    stds: list[np.ndarray] = []  # (12,) reported position std (largest axis) [m], NaN if none
     subject_ids: list[int] = []
     wrong_person = 0
     frames = 0
@@ -126,6 +127,11 @@ def _score(rec: Recording, pipe: PeoplePipeline, options: RunOptions, start: int
             continue
         errors.append(err)
         deltas.append(delta)
+        # The pipeline's own uncertainty of each scored joint in this frame: sqrt of the
+        # largest eigenvalue of its reported covariance (what the hitboxes inflate by).
+        cov = np.asarray(subj.covariance)[kp_idx]
+        eig = np.linalg.eigvalsh(0.5 * (cov + np.swapaxes(cov, 1, 2)))[:, -1]
+        stds.append(np.where(scored, np.sqrt(np.maximum(eig, 0.0)), np.nan))
         subject_ids.append(subj.track_id)
 
     all_err = np.array(errors).reshape(-1, len(EVAL_JOINTS)) * 1e3
@@ -168,6 +174,10 @@ def _score(rec: Recording, pipe: PeoplePipeline, options: RunOptions, start: int
             "joints": list(EVAL_JOINTS),
             "frames": [[None if not np.isfinite(v).all() else [round(float(x), 2) for x in v]
                         for v in frame_d] for frame_d in d],
+            # per scored frame and joint: the pipeline's reported position std [mm] (sqrt of
+            # the largest eigenvalue of Skeleton3D.covariance), null where not scored
+            "std_mm": [[None if not np.isfinite(x) else round(float(x) * 1e3, 3)
+                        for x in row] for row in stds],
         },
         "rate_hz": frames / total_s if total_s > 0 else None,
         "stages_ms": {s: float(np.median(v)) if v else 0.0 for s, v in stage_samples.items()},

@@ -222,13 +222,16 @@ def test_perception_from_the_profile_carries_its_errors_and_bounds() -> None:
     obs = observe([person], params, np.random.default_rng(3), 2.0)
     assert obs and all(o.deliver_s - o.stamp_s >= prof.latency_min_s - 1e-12 for o in obs)
     flat = prof.errors.reshape(len(prof.errors), -1)
-    sig = prof.bound_m / params.noise_bound_sigmas
+    sig = prof.bounds(np.arange(len(prof.errors))) / params.noise_bound_sigmas
     for o in obs[:20]:
         sk = o.skeletons[0]
         truth = person.keypoints[person.index(o.stamp_s)]
         err = np.where(sk.valid[:, None], sk.keypoints - truth, np.nan).reshape(-1)
-        # Every perceived frame's error is one measured frame's (missing joints invalid).
+        # Every perceived frame's error is one measured frame's (missing joints invalid), and
+        # it reports that frame's bound.
         hit = np.all(np.isclose(flat, err[None], atol=1e-9) | np.isnan(err)[None], axis=1)
         assert hit.any()
-        np.testing.assert_allclose(np.sqrt(sk.covariance[:, 0, 0]), sig)
+        reported = np.sqrt(sk.covariance[:, 0, 0])
+        assert any(np.allclose(reported[sk.valid], sig[f][sk.valid])
+                   for f in np.flatnonzero(hit))
     assert PerceptionParams(profile=prof).summary()["mode"] == "profile"

@@ -23,7 +23,11 @@ from typing import Any
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from control.scenarios.perception_profile import DEFAULT_PROFILE, build_profile  # noqa: E402
+from control.scenarios.perception_profile import (  # noqa: E402
+    DEFAULT_PROFILE,
+    UNCERTAINTY_MODES,
+    build_profile,
+)
 
 HRI = [sys.executable, "-m", "hri.cli.main"]
 
@@ -47,6 +51,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--views", default="cam01,cam04", help="views for the eval run")
     p.add_argument("--coverage", type=float, default=0.95,
                    help="error-norm quantile reported as each keypoint's k·sigma")
+    p.add_argument("--uncertainty", choices=UNCERTAINTY_MODES, default="per-frame-floor",
+                   help="reported k·sigma: one coverage quantile per keypoint (coverage), the "
+                        "frame's pipeline std times a calibrated factor (per-frame), or a "
+                        "calibrated floor plus factor times std (per-frame-floor)")
     p.add_argument("--remove-bias", action="store_true",
                    help="subtract each joint's mean error (definition offset) first")
     p.add_argument("--out", default=str(DEFAULT_PROFILE), help="profile file to write")
@@ -82,13 +90,13 @@ def main(argv: list[str] | None = None) -> int:
             "e2e_detector": e2e.get("detector") if e2e else None,
         }
         profile = build_profile(ev, e2e, provenance=provenance, coverage=args.coverage,
-                                remove_bias=args.remove_bias)
+                                remove_bias=args.remove_bias, uncertainty=args.uncertainty)
     out = Path(args.out)
     out.write_text(json.dumps(profile, separators=(",", ":")) + "\n")
     print(f"wrote {out}: {len(profile['error_frames_mm'])} frames, median error "
           f"{profile['error_mm_median']:.0f} mm, latency p50 "
           f"{profile['latency']['p50_s'] * 1e3:.0f} ms p99 {profile['latency']['p99_s'] * 1e3:.0f}"
-          f" ms, miss {profile['miss_prob']:.3f}")
+          f" ms, miss {profile['miss_prob']:.3f}, uncertainty {args.uncertainty}")
     return 0
 
 

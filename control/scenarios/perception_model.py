@@ -16,7 +16,9 @@ keypoints invalid. Helper J's `hri bench perception` measures the real figures.
 With a measured `PerceptionProfile` (`perception_profile`, the suite's default) the keypoint
 errors, missed keypoints, latency, missed frames and dropouts come from the profile instead:
 whole runs of the real pipeline's error vectors per person, its missed joints, log-normal
-latency through its p50/p99; each keypoint reports the profile's per-keypoint bound as k·σ.
+latency through its p50/p99; each keypoint reports as k·σ the bound of the measured frame its
+error comes from (`PerceptionProfile.bounds`: one number per keypoint in ``coverage`` mode, the
+frame's calibrated pipeline std in the per-frame modes).
 The velocity error keeps the parametric model (the eval measures positions only).
 """
 
@@ -31,7 +33,7 @@ from control.safety.hitboxes import HitboxArrays, HitboxModel
 from control.scenarios.people import PersonMotion
 from control.scenarios.perception_profile import (
     PerceptionProfile,
-    sample_errors,
+    sample_frames,
     sample_latencies,
 )
 from hri.errors import ConfigError
@@ -136,10 +138,10 @@ def observe(people: list[PersonMotion], params: PerceptionParams, rng: np.random
                             params.latency_min_s, params.latency_max_s)
         errors: list[FloatArray] = []
     else:
-        sig = prof.bound_m / params.noise_bound_sigmas
-        cov = np.eye(3)[None] * (sig * sig)[:, None, None]
         latencies = sample_latencies(prof, rng, n_frames)
-        errors = [sample_errors(prof, rng, n_frames, params.rate_hz) for _ in people]
+        replay = [sample_frames(prof, rng, n_frames, params.rate_hz) for _ in people]
+        errors = [prof.errors[idx] for idx in replay]
+        sigmas = [prof.bounds(idx) / params.noise_bound_sigmas for idx in replay]
     missed_frames = rng.random(n_frames) < miss_prob
     out: list[Observation] = []
     for f in range(n_frames):
@@ -158,6 +160,8 @@ def observe(people: list[PersonMotion], params: PerceptionParams, rng: np.random
                 e = errors[p][f]
                 valid = np.isfinite(e).all(axis=1)
                 kp = person.keypoints[i] + np.where(valid[:, None], e, 0.0)
+                sig = sigmas[p][f]
+                cov = np.eye(3)[None] * (sig * sig)[:, None, None]
             vel = person.velocity[i] + _bounded_noise(
                 rng, (N_KEYPOINTS, 3), params.velocity_sigma, params.velocity_bound)
             kp = np.where(valid[:, None], kp, 0.0)

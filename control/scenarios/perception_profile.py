@@ -14,9 +14,20 @@ Rules (stated, since the measurement does not give them):
   (`run_s` long), stepping through the 60 Hz samples at the suite's frame rate; a run starts
   at a uniformly drawn frame and the next run is drawn independently;
 - a null (joint not valid in the pipeline) is a missed keypoint in the suite;
-- the reported keypoint uncertainty is per keypoint: the `coverage` quantile of that joint's
-  error norm, divided by the hitbox model's k; errors beyond it stay in the samples (the oracle
-  judges what they do);
+- the reported keypoint uncertainty (the bound k·σ the hitboxes inflate by) follows the
+  profile's `uncertainty.mode`, each calibrated so that the `coverage` quantile of the measured
+  error norms lies within it (errors beyond it stay in the samples: the oracle judges them):
+  ``coverage``: one number per keypoint, the quantile of its error norm, in every frame;
+  ``per-frame``: that frame's reported pipeline std (sqrt of the largest eigenvalue of the
+  subject's `Skeleton3D.covariance`, `hri eval perception`'s ``std_mm``) times one factor per
+  keypoint, the quantile of |error| / std; ``per-frame-floor``: floor + factor · std per
+  keypoint, the pair (factor on a grid, floor the quantile of |error| − factor · std) with the
+  smallest mean bound over the measured frames — it contains ``coverage`` (factor 0) and
+  nearly ``per-frame`` (floor 0), so it is never wider on average than the first. The floor
+  carries what the pipeline's covariance cannot know (the keypoint definition offset, a
+  mislabelled limb the filter trusts); the factor calibrates its covariance (the pipeline's
+  normalised innovation squared is several times its expected value). The unmapped keypoints
+  take the std of the joints their error comes from (the larger of the two shoulders');
 - latency is log-normal through the measured p50 and p99 of the perception stage (perception +
   safety stages of the e2e bench), clipped to [latency_min_s, latency_max_s]; frames that
   never reached the arm in the bench are the missed-frame probability; dropouts are not in
@@ -31,7 +42,7 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import NDArray
@@ -40,6 +51,12 @@ from hri.errors import InputDataError
 from hri.messages import KEYPOINT_NAMES, N_KEYPOINTS
 
 FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.int64]
+
+UncertaintyMode = Literal["coverage", "per-frame", "per-frame-floor"]
+UNCERTAINTY_MODES: tuple[UncertaintyMode, ...] = ("coverage", "per-frame", "per-frame-floor")
+FACTOR_GRID = np.linspace(0.0, 20.0, 401)
+"""Factors tried by ``per-frame-floor`` (bound per unit reported std; 0.05 steps)."""
 
 SCHEMA = "hri.perception-profile/1"
 DEFAULT_PROFILE = Path(__file__).resolve().with_name("perception_profile.json")
@@ -90,6 +107,49 @@ def map_to_coco18(frames: list[list[list[float] | None]], joints: list[str]) -> 
     return out
 
 
+def map_std_to_coco18(frames: list[list[float | None]], joints: list[str]) -> FloatArray:
+    """Map reported stds of the measured joints → (F, 18) [same unit], NaN where missing.
+
+    The unmapped keypoints take the std of the joints `map_to_coco18` takes their error from:
+    neck and nose the larger of the two shoulders' (NaN if either is missing), each eye and
+    ear its side's shoulder.
+    """
+    rows = [[None if x is None else [float(x), 0.0, 0.0] for x in row] for row in frames]
+    as_vec = map_to_coco18(rows, joints)  # validates names and lengths
+    out: FloatArray = np.abs(as_vec[:, :, 0])
+    idx = {n: i for i, n in enumerate(KEYPOINT_NAMES)}
+    rs, ls = out[:, idx["r_shoulder"]], out[:, idx["l_shoulder"]]
+    for name in _MEAN_OF_SHOULDERS:
+        if name not in joints:
+            out[:, idx[name]] = np.maximum(rs, ls)  # NaN if either is missing
+    return out
+
+
+def calibrate(norm: FloatArray, std: FloatArray, mode: UncertaintyMode, coverage: float
+              ) -> tuple[float, float]:
+    """Return (floor, factor) of one keypoint: bound = floor + factor · std (module rules).
+
+    norm, std: (F,) error norms and reported stds [m] of its frames (NaN: missing); frames
+    lacking either are left out of the per-frame fits. A keypoint never measured gets (0, 0).
+    """
+    e = norm[np.isfinite(norm)]
+    if e.size == 0:
+        return 0.0, 0.0
+    if mode == "coverage":
+        return float(np.quantile(e, coverage)), 0.0
+    both = np.isfinite(norm) & np.isfinite(std) & (std > 0.0)
+    if not both.any():
+        return float(np.quantile(e, coverage)), 0.0
+    e, s = norm[both], std[both]
+    if mode == "per-frame":
+        return 0.0, float(np.quantile(e / s, coverage))
+    floors = np.maximum(np.quantile(e[None, :] - FACTOR_GRID[:, None] * s[None, :], coverage,
+                                    axis=1), 0.0)
+    mean_bound = floors + FACTOR_GRID * float(np.mean(s))
+    best = int(np.argmin(mean_bound))
+    return float(floors[best]), float(FACTOR_GRID[best])
+
+
 def _lognormal_sigma(p50: float, p99: float) -> float:
     return max(math.log(max(p99, p50) / p50), 0.0) / Z99
 
@@ -97,11 +157,14 @@ def _lognormal_sigma(p50: float, p99: float) -> float:
 def build_profile(eval_result: Mapping[str, Any], e2e_result: Mapping[str, Any] | None, *,
                   provenance: Mapping[str, Any], coverage: float = 0.95,
                   remove_bias: bool = False, run_s: float = 0.25,
-                  dropout_rate_hz: float = 0.1, dropout_s: float = 0.2) -> dict[str, Any]:
+                  dropout_rate_hz: float = 0.1, dropout_s: float = 0.2,
+                  uncertainty: UncertaintyMode = "coverage") -> dict[str, Any]:
     """Return the profile JSON from an eval (and optionally an e2e bench) result.
 
-    coverage: quantile of each keypoint's error norm reported as its k·σ; remove_bias: subtract
-    each joint's mean error (the OpenPose-vs-marker definition offset) before sampling.
+    coverage: quantile of the measured error norms the reported k·σ covers; uncertainty: how
+    k·σ is reported (module docstring: ``coverage``, ``per-frame``, ``per-frame-floor``; the
+    per-frame modes need the eval's ``error_vectors_mm.std_mm``); remove_bias: subtract each
+    joint's mean error (the OpenPose-vs-marker definition offset) before sampling.
     """
     ev = eval_result.get("error_vectors_mm")
     if not isinstance(ev, Mapping) or "joints" not in ev or "frames" not in ev:
@@ -109,7 +172,22 @@ def build_profile(eval_result: Mapping[str, Any], e2e_result: Mapping[str, Any] 
                              "with `hri eval perception --views cam01,cam04 --json FILE`")
     if not 0.5 <= coverage <= 1.0:
         raise InputDataError(f"coverage must lie in [0.5, 1], got {coverage}")
+    if uncertainty not in UNCERTAINTY_MODES:
+        raise InputDataError(f"unknown uncertainty mode {uncertainty!r}; accepted: "
+                             f"{', '.join(UNCERTAINTY_MODES)}")
     err = map_to_coco18(list(ev["frames"]), list(ev["joints"])) * 1e-3
+    std_rows = ev.get("std_mm")
+    if std_rows is None:
+        if uncertainty != "coverage":
+            raise InputDataError(f"uncertainty mode {uncertainty!r} needs the eval's per-frame "
+                                 f"error_vectors_mm.std_mm (re-run `hri eval perception`); "
+                                 f"without it only 'coverage' is accepted")
+        std = np.full(err.shape[:2], np.nan)
+    else:
+        if len(std_rows) != err.shape[0]:
+            raise InputDataError(f"error_vectors_mm.std_mm has {len(std_rows)} frames, the "
+                                 f"error vectors {err.shape[0]}: expected one per frame")
+        std = map_std_to_coco18(list(std_rows), list(ev["joints"])) * 1e-3
     if err.shape[0] < 2:
         raise InputDataError(f"need at least 2 scored frames of error vectors, got "
                              f"{err.shape[0]}")
@@ -119,6 +197,18 @@ def build_profile(eval_result: Mapping[str, Any], e2e_result: Mapping[str, Any] 
     norm = np.linalg.norm(err, axis=2)
     bound = np.array([float(np.nanquantile(norm[:, k], coverage))
                       if np.isfinite(norm[:, k]).any() else 0.0 for k in range(N_KEYPOINTS)])
+    fits = [calibrate(norm[:, k], std[:, k], uncertainty, coverage) for k in range(N_KEYPOINTS)]
+    floor = np.array([f for f, _ in fits])
+    factor = np.array([c for _, c in fits])
+    per_frame = floor[None, :] + factor[None, :] * np.where(np.isfinite(std), std, 0.0)
+    # where a frame has an error but no std (not in the eval's output) the global bound holds
+    per_frame = np.where(np.isfinite(std) | (factor[None, :] == 0.0), per_frame, bound[None, :])
+    with np.errstate(invalid="ignore"):
+        covered = [float(np.mean(norm[np.isfinite(norm[:, k]), k]
+                                 <= per_frame[np.isfinite(norm[:, k]), k] + 1e-12))
+                   if np.isfinite(norm[:, k]).any() else None for k in range(N_KEYPOINTS)]
+        mean_bound = [float(np.mean(per_frame[np.isfinite(norm[:, k]), k]))
+                      if np.isfinite(norm[:, k]).any() else None for k in range(N_KEYPOINTS)]
     frames_total = int(eval_result.get("frames", err.shape[0]))
     latency: dict[str, Any]
     if e2e_result is not None:
@@ -160,6 +250,18 @@ def build_profile(eval_result: Mapping[str, Any], e2e_result: Mapping[str, Any] 
         "bias_removed": remove_bias,
         "keypoints": list(KEYPOINT_NAMES),
         "bound_m": [round(float(b), 4) for b in bound],
+        # what the suite's perception model reports as k·σ (module docstring): per keypoint
+        # bound = floor_m + std_factor · (that frame's reported std, std_frames_mm)
+        "uncertainty": {
+            "mode": uncertainty, "coverage": coverage,
+            "floor_m": [round(float(x), 4) for x in floor],
+            "std_factor": [round(float(x), 3) for x in factor],
+            "covered_fraction": [None if c is None else round(c, 3) for c in covered],
+            "mean_bound_m": [None if b is None else round(b, 4) for b in mean_bound],
+            "source": ("each keypoint's coverage quantile of its error norm" if
+                       uncertainty == "coverage" else "hri eval perception error_vectors_mm."
+                       "std_mm: sqrt of the largest eigenvalue of the subject's reported "
+                       "covariance, calibrated to the coverage on the measured frames")},
         "missed_keypoint_rate": [round(float(x), 4) for x in np.isnan(norm).mean(axis=0)],
         "error_mm_median": float(np.nanmedian(norm)) * 1e3,
         "error_mm_p90": float(np.nanquantile(norm, 0.9)) * 1e3,
@@ -172,6 +274,10 @@ def build_profile(eval_result: Mapping[str, Any], e2e_result: Mapping[str, Any] 
         "error_frames_mm": [[None if not np.isfinite(v).all() else [round(float(x) * 1e3)
                                                                      for x in v]
                              for v in fr] for fr in err],
+        # (F, 18) [mm] the pipeline's reported std per frame and keypoint, 0.1 mm, null where
+        # missing (the per-frame modes' input)
+        "std_frames_mm": [[None if not np.isfinite(x) else round(float(x) * 1e3, 1)
+                           for x in row] for row in std],
     }
 
 
@@ -179,8 +285,10 @@ def build_profile(eval_result: Mapping[str, Any], e2e_result: Mapping[str, Any] 
 class PerceptionProfile:
     """A loaded profile (SI units); equal and hashed by its content digest only.
 
-    errors: (F, 18, 3) [m] per measured frame, NaN where missing; bound_m: (18,) the reported
-    k·σ per keypoint; source_rate_hz: the samples' rate; run_s: length of a drawn run [s];
+    errors: (F, 18, 3) [m] per measured frame, NaN where missing; bound_m: (18,) the coverage
+    quantile per keypoint (what ``coverage`` mode reports); uncertainty_mode, floor_m (18,),
+    std_factor (18,), std (F, 18) [m]: the reported k·σ is floor + factor · std of the frame
+    (`bounds`); source_rate_hz: the samples' rate; run_s: length of a drawn run [s];
     latency_*: log-normal median [s], log s.d., clip [s]; miss_prob; dropout rate [1/s] and
     length [s]; path: where it was read.
     """
@@ -199,10 +307,28 @@ class PerceptionProfile:
     dropout_s: float = field(compare=False)
     path: str = field(compare=False, default="")
     provenance: Mapping[str, Any] = field(compare=False, default_factory=dict, repr=False)
+    uncertainty_mode: UncertaintyMode = field(compare=False, default="coverage")
+    floor_m: FloatArray | None = field(compare=False, default=None, repr=False)
+    std_factor: FloatArray | None = field(compare=False, default=None, repr=False)
+    std: FloatArray | None = field(compare=False, default=None, repr=False)
+
+    def bounds(self, frames: IntArray) -> FloatArray:
+        """Return the reported k·σ [m] (n, 18) of the measured frames `frames` (n,)."""
+        idx = np.asarray(frames, dtype=np.int64)
+        if (self.uncertainty_mode == "coverage" or self.std is None or self.floor_m is None
+                or self.std_factor is None):
+            out: FloatArray = np.broadcast_to(self.bound_m, (idx.shape[0], N_KEYPOINTS)).copy()
+            return out
+        s = self.std[idx]
+        b = self.floor_m[None, :] + self.std_factor[None, :] * np.where(np.isfinite(s), s, 0.0)
+        out = np.where(np.isfinite(s) | (self.std_factor[None, :] == 0.0), b,
+                       self.bound_m[None, :])
+        return out
 
     def summary(self) -> dict[str, Any]:
         """JSON-ready description (for the suite's result file)."""
-        return {"mode": "profile", "path": self.path, "sha256": self.digest,
+        return {"mode": "profile", "uncertainty_mode": self.uncertainty_mode,
+                "path": self.path, "sha256": self.digest,
                 "frames": int(self.errors.shape[0]), "run_s": self.run_s,
                 "latency_median_s": self.latency_median_s,
                 "latency_log_sigma": self.latency_log_sigma,
@@ -224,6 +350,16 @@ def profile_from_json(data: Mapping[str, Any], path: str = "", digest: str = ""
         bound = np.asarray(data["bound_m"], dtype=np.float64)
         lat = data["latency"]
         drop = data["dropouts"]
+        unc = data.get("uncertainty", {"mode": "coverage"})  # older profiles: coverage
+        mode = unc["mode"]
+        if mode not in UNCERTAINTY_MODES:
+            raise ValueError(f"uncertainty mode {mode!r} (accepted: {UNCERTAINTY_MODES})")
+        std = floor = factor = None
+        if mode != "coverage":
+            std = np.array([[np.nan if x is None else x for x in row]
+                            for row in data["std_frames_mm"]], dtype=np.float64) * 1e-3
+            floor = np.asarray(unc["floor_m"], dtype=np.float64)
+            factor = np.asarray(unc["std_factor"], dtype=np.float64)
         prof = PerceptionProfile(
             digest=digest or hashlib.sha256(json.dumps(data, sort_keys=True).encode())
             .hexdigest(), errors=err, bound_m=bound,
@@ -232,7 +368,8 @@ def profile_from_json(data: Mapping[str, Any], path: str = "", digest: str = ""
             latency_min_s=float(lat["min_s"]), latency_max_s=float(lat["max_s"]),
             miss_prob=float(data["miss_prob"]), dropout_rate_hz=float(drop["rate_hz"]),
             dropout_s=float(drop["duration_s"]), path=path,
-            provenance=dict(data.get("provenance", {})))
+            provenance=dict(data.get("provenance", {})), uncertainty_mode=mode,
+            floor_m=floor, std_factor=factor, std=std)
     except (KeyError, TypeError, ValueError) as exc:
         raise InputDataError(f"perception profile {path or '<data>'} is malformed: {exc!r}; "
                              f"regenerate it with tools/perception_profile.py") from exc
@@ -243,6 +380,15 @@ def profile_from_json(data: Mapping[str, Any], path: str = "", digest: str = ""
     if bound.shape != (N_KEYPOINTS,) or not np.all(bound >= 0.0):
         raise InputDataError(f"perception profile {path or '<data>'}: bound_m must be "
                              f"{N_KEYPOINTS} values >= 0")
+    if prof.uncertainty_mode != "coverage" and not (
+            prof.std is not None and prof.std.shape == err.shape[:2]
+            and prof.floor_m is not None and prof.floor_m.shape == (N_KEYPOINTS,)
+            and prof.std_factor is not None and prof.std_factor.shape == (N_KEYPOINTS,)
+            and np.all(prof.floor_m >= 0.0) and np.all(prof.std_factor >= 0.0)):
+        raise InputDataError(f"perception profile {path or '<data>'}: mode "
+                             f"{prof.uncertainty_mode!r} needs std_frames_mm (one row of "
+                             f"{N_KEYPOINTS} per error frame) and {N_KEYPOINTS} floors and "
+                             f"factors >= 0")
     if not (prof.source_rate_hz > 0 and prof.run_s > 0 and prof.latency_median_s > 0
             and 0 <= prof.latency_min_s <= prof.latency_max_s and 0 <= prof.miss_prob < 1
             and prof.dropout_rate_hz >= 0 and prof.dropout_s >= 0
@@ -271,6 +417,17 @@ def sample_errors(profile: PerceptionProfile, rng: np.random.Generator, n_frames
                   rate_hz: float) -> FloatArray:
     """Draw (n_frames, 18, 3) keypoint errors [m] (NaN: missed) for frames at rate_hz.
 
+    The measured frames `sample_frames` draws; `PerceptionProfile.bounds` of the same indices
+    gives what each frame reports.
+    """
+    out: FloatArray = profile.errors[sample_frames(profile, rng, n_frames, rate_hz)]
+    return out
+
+
+def sample_frames(profile: PerceptionProfile, rng: np.random.Generator, n_frames: int,
+                  rate_hz: float) -> IntArray:
+    """Draw which measured frame (n_frames,) each suite frame at rate_hz replays.
+
     Whole runs of consecutive measured frames, stepped at the suite's frame period (module
     docstring); F measured frames at `source_rate_hz`.
     """
@@ -279,13 +436,13 @@ def sample_errors(profile: PerceptionProfile, rng: np.random.Generator, n_frames
     run = max(1, int(round(profile.run_s * rate_hz)))
     span = min((run - 1) * step, f_src - 1)  # source frames one run covers
     run = min(run, int(span / step) + 1) if step > 0 else run
-    out = np.empty((n_frames, N_KEYPOINTS, 3))
+    out = np.empty(n_frames, dtype=np.int64)
     k = 0
     while k < n_frames:
         start = rng.uniform(0.0, f_src - 1 - span)
         idx = np.minimum(np.round(start + step * np.arange(run)).astype(np.int64), f_src - 1)
         m = min(run, n_frames - k)
-        out[k:k + m] = profile.errors[idx[:m]]
+        out[k:k + m] = idx[:m]
         k += m
     return out
 
