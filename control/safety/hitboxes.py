@@ -10,10 +10,16 @@ graph, so its hitbox endpoint is put on that keypoint and the radius grows by th
 (the true segment then lies inside the capsule: every point of it is within
 max(inflation_a, inflation_b) of the capsule's axis, by convexity). Such hitboxes count as
 *unmeasured*: the safety rules give them the ISO 13855 worst-case human speed.
+
+A keypoint the pipeline loses for a moment need not fall back to that at once: `KeypointHold`
+carries its last measurement forward under the same human-motion bounds the rules assume
+(module `KeypointHold` docstring), and `HitboxModel.from_skeleton` takes the held keypoints'
+extra speed uncertainty and which of them are held by position only.
 """
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -295,24 +301,45 @@ class HitboxModel:
         object.__setattr__(self, "_radii",
                            np.array([getattr(self.dims, name) for _, _, _, name in LAYOUT]))
 
-    def from_skeleton(self, skeleton: Skeleton3D) -> HitboxArrays:
-        """Return the 20 hitboxes of one person, or none when no keypoint is valid."""
+    def from_skeleton(self, skeleton: Skeleton3D, held_speed_sigma: FloatArray | None = None,
+                      position_only: BoolArray | None = None) -> HitboxArrays:
+        """Return the 20 hitboxes of one person, or none when no keypoint is valid.
+
+        held_speed_sigma: (18,) extra bound [m/s] on each keypoint's velocity error (a held
+        keypoint's, `KeypointHold`; 0 for measured ones), added to its hitboxes' speed_sigma;
+        position_only: (18,) keypoints whose position is bounded but whose velocity is not:
+        their hitboxes are unmeasured (ISO speed), like a missing keypoint's, but anchored on
+        the keypoint itself where its bound is tighter than the bone-path one.
+        """
         p, v, sig, valid = _extended(skeleton, self.k_sigma)
         if not valid.any():
             return HitboxArrays.empty(skeleton.stamp_s)
+        extra = np.zeros(N_EXTENDED)
+        speed_known = valid.copy()
+        if held_speed_sigma is not None or position_only is not None:
+            e18 = (np.zeros(N_KEYPOINTS) if held_speed_sigma is None
+                   else np.asarray(held_speed_sigma, dtype=np.float64))
+            pos18 = (np.zeros(N_KEYPOINTS, bool) if position_only is None
+                     else np.asarray(position_only, dtype=bool))
+            if e18.shape != (N_KEYPOINTS,) or pos18.shape != (N_KEYPOINTS,) or np.any(e18 < 0):
+                raise ConfigError(f"held_speed_sigma and position_only must be ({N_KEYPOINTS},)"
+                                  f" with speed bounds >= 0 m/s, got {e18.shape} and "
+                                  f"{pos18.shape}")
+            extra, pos = _extend_held(e18, pos18)
+            speed_known = valid & ~pos
         dist = self._dist
         # Each point's anchor: itself if valid, else the valid point minimising path + error.
         cost = np.where(valid[None, :], dist + sig[None, :], np.inf)
         anchor = np.argmin(cost, axis=1)
-        extra = cost[np.arange(N_EXTENDED), anchor]
+        grow = cost[np.arange(N_EXTENDED), anchor]
         ia, ib, radii, regions = self._ia, self._ib, self._radii, self._regions
         aa, ab = anchor[ia], anchor[ib]
         n = len(LAYOUT)
         return HitboxArrays(
-            p0=p[aa], p1=p[ab], radius=radii + np.maximum(extra[ia], extra[ib]),
+            p0=p[aa], p1=p[ab], radius=radii + np.maximum(grow[ia], grow[ib]),
             region=regions.copy(), v0=v[aa], v1=v[ab],
-            speed_sigma=np.full(n, self.k_sigma * self.velocity_sigma),
-            measured=valid[ia] & valid[ib],
+            speed_sigma=self.k_sigma * self.velocity_sigma + np.maximum(extra[aa], extra[ab]),
+            measured=speed_known[ia] & speed_known[ib],
             track_id=np.full(n, skeleton.track_id, dtype=np.int64), stamp_s=skeleton.stamp_s)
 
     def from_skeletons(self, skeletons: tuple[Skeleton3D, ...] | list[Skeleton3D],
@@ -354,3 +381,109 @@ def _extended(skeleton: Skeleton3D, k_sigma: float
         sig[out] = (1 + e) * sig18[wrist] + e * sig18[elbow]
         valid[out] = valid18[wrist] and valid18[elbow]
     return p, v, sig, valid
+
+
+def _extend_held(extra18: FloatArray, pos18: BoolArray) -> tuple[FloatArray, BoolArray]:
+    """Held speed bounds and position-only flags of the extended points (as `_extended`)."""
+    extra = np.zeros(N_EXTENDED)
+    pos = np.zeros(N_EXTENDED, dtype=bool)
+    extra[:N_KEYPOINTS], pos[:N_KEYPOINTS] = extra18, pos18
+    for out, a, b in ((MID_HIP, 8, 11), (MID_EAR, 16, 17)):
+        extra[out] = max(extra18[a], extra18[b])
+        pos[out] = pos18[a] or pos18[b]
+    e = HAND_EXTRAPOLATION
+    for out, wrist, elbow in ((R_HAND_TIP, 4, 3), (L_HAND_TIP, 7, 6)):
+        extra[out] = (1 + e) * extra18[wrist] + e * extra18[elbow]
+        pos[out] = pos18[wrist] or pos18[elbow]
+    return extra, pos
+
+
+HOLD_ACCEL_BOUND = 10.0
+"""Acceleration bound [m/s²] of a held keypoint: the largest of the region table's
+``human_accel_bound_mps2`` (hands, forearms), the bound the rules already assume."""
+HOLD_SPEED_BOUND = 2.5
+"""Speed bound [m/s] of any body point for a position-only hold: ISO 13855's 2.0 m/s hand
+approach speed with 25% margin (the suite's people move at most 2 m/s)."""
+
+
+@dataclass
+class KeypointHold:
+    """Carries a keypoint the pipeline lost forward from its last measurement (per track).
+
+    A keypoint measured at stamp t' at p' with bound b' (k·σ) and velocity v' (error ≤ s_v)
+    and missing at t = t' + τ is, for a body point accelerating at most `accel`,
+    - within b' + s_v·τ + accel·τ²/2 of p' + v'·τ, moving at v' within s_v + accel·τ
+      (a *measured hold*, while τ ≤ measured_hold_s: the hitbox keeps its direction-aware
+      speed with the larger uncertainty), else
+    - within b' + speed_bound·τ of p' (a *position-only hold*, while τ ≤ position_hold_s:
+      the hitbox is unmeasured, ISO speed, but not inflated by the whole bone path when the
+      hold is tighter; `HitboxModel.from_skeleton` takes the smaller of the two bounds).
+    Feed every frame the controller receives, in stamp order (`apply`); a frame older than the
+    last one fed is refused. velocity_bound: s_v, the bound on a measured keypoint's velocity
+    error [m/s] (`HitboxModel.k_sigma · velocity_sigma`).
+    """
+
+    velocity_bound: float
+    k_sigma: float
+    accel: float = HOLD_ACCEL_BOUND
+    speed_bound: float = HOLD_SPEED_BOUND
+    measured_hold_s: float = 0.2
+    position_hold_s: float = 0.5
+    _seen: dict[int, tuple[FloatArray, FloatArray, FloatArray, FloatArray]] = field(
+        default_factory=dict, repr=False)
+    _stamp: float = field(default=-np.inf, repr=False)
+
+    def __post_init__(self) -> None:
+        for name in ("velocity_bound", "accel", "speed_bound", "measured_hold_s",
+                     "position_hold_s"):
+            if not getattr(self, name) >= 0.0:
+                raise ConfigError(f"keypoint hold {name} must be >= 0, got "
+                                  f"{getattr(self, name)}")
+        if not self.k_sigma > 0.0:
+            raise ConfigError(f"keypoint hold k_sigma must be > 0, got {self.k_sigma}")
+
+    def apply(self, skeleton: Skeleton3D) -> tuple[Skeleton3D, FloatArray, BoolArray]:
+        """Return the skeleton with held keypoints filled in, their extra speed σ, position-only.
+
+        Arrays (18,) [m/s] and bool, the `HitboxModel.from_skeleton` arguments; held keypoints
+        become valid with covariance (bound/k)²·I, their velocity v' (measured hold) or 0.
+        """
+        t = float(skeleton.stamp_s)
+        if t < self._stamp:
+            raise ConfigError(f"keypoint hold fed stamp {t} s after {self._stamp} s: frames "
+                              f"must come in stamp order")
+        self._stamp = t
+        kp = np.asarray(skeleton.keypoints, dtype=np.float64)
+        vel = np.asarray(skeleton.velocity, dtype=np.float64)
+        valid = np.asarray(skeleton.valid, dtype=bool)
+        cov = np.asarray(skeleton.covariance, dtype=np.float64)
+        eig = np.linalg.eigvalsh(0.5 * (cov + np.swapaxes(cov, 1, 2)))[:, -1]
+        bound = self.k_sigma * np.sqrt(np.maximum(eig, 0.0))
+        prev = self._seen.get(skeleton.track_id)
+        if prev is None:
+            prev = (np.full(N_KEYPOINTS, -np.inf), np.zeros((N_KEYPOINTS, 3)),
+                    np.zeros((N_KEYPOINTS, 3)), np.zeros(N_KEYPOINTS))
+        stamp0, p0, v0, b0 = (x.copy() for x in prev)
+        stamp0[valid], p0[valid], v0[valid], b0[valid] = t, kp[valid], vel[valid], bound[valid]
+        self._seen[skeleton.track_id] = (stamp0, p0, v0, b0)
+        tau = t - stamp0
+        meas = ~valid & (tau <= self.measured_hold_s)
+        pos = ~valid & ~meas & (tau <= self.position_hold_s)
+        extra = np.zeros(N_KEYPOINTS)
+        if not (meas.any() or pos.any()):
+            return skeleton, extra, pos
+        tm, tp = tau[meas][:, None], tau[pos]
+        kp, vel, bound = kp.copy(), vel.copy(), bound.copy()
+        kp[meas] = p0[meas] + v0[meas] * tm
+        vel[meas] = v0[meas]
+        bound[meas] = (b0[meas] + self.velocity_bound * tm[:, 0]
+                       + 0.5 * self.accel * tm[:, 0] ** 2)
+        extra[meas] = self.accel * tm[:, 0]
+        kp[pos], vel[pos] = p0[pos], 0.0
+        bound[pos] = b0[pos] + self.speed_bound * tp
+        held = meas | pos
+        new_cov = cov.copy()
+        new_cov[held] = np.eye(3)[None] * ((bound[held] / self.k_sigma) ** 2)[:, None, None]
+        filled = dataclasses.replace(skeleton, keypoints=kp, velocity=vel, covariance=new_cov,
+                                     valid=valid | held)
+        return filled, extra, pos

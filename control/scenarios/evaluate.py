@@ -35,6 +35,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--perception-profile", default="default",
                         help="measured perception profile JSON (tools/perception_profile.py); "
                              "'default': the committed one; 'none': the parametric model below")
+    parser.add_argument("--keypoint-hold", action=argparse.BooleanOptionalAction, default=True,
+                        help="carry keypoints the pipeline lost forward from their last "
+                             "measurement (hitboxes.KeypointHold)")
     parser.add_argument("--latency-ms", type=float, default=60.0, help="perception latency")
     parser.add_argument("--jitter-ms", type=float, default=10.0, help="latency s.d.")
     parser.add_argument("--noise-mm", type=float, default=20.0,
@@ -69,7 +72,8 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
                                   keypoint_sigma=args.noise_mm / 1e3, miss_prob=args.miss,
                                   dropout_rate_hz=args.dropout_rate,
                                   dropout_s=args.dropout_ms / 1e3,
-                                  profile=_profile(args.perception_profile))
+                                  profile=_profile(args.perception_profile),
+                                  keypoint_hold=args.keypoint_hold)
     config = RunConfig(perception=perception)
     specs = make_specs(args.suite, args.scenarios, args.seed, args.duration)
     started = time.perf_counter()

@@ -20,6 +20,9 @@ latency through its p50/p99; each keypoint reports as k·σ the bound of the mea
 error comes from (`PerceptionProfile.bounds`: one number per keypoint in ``coverage`` mode, the
 frame's calibrated pipeline std in the per-frame modes).
 The velocity error keeps the parametric model (the eval measures positions only).
+
+The hitboxes of each delivered frame carry a keypoint the pipeline lost forward from its last
+delivered measurement (`hitboxes.KeypointHold`, on unless `keypoint_hold` is False).
 """
 
 from __future__ import annotations
@@ -29,7 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from control.safety.hitboxes import HitboxArrays, HitboxModel
+from control.safety.hitboxes import HitboxArrays, HitboxModel, KeypointHold
 from control.scenarios.people import PersonMotion
 from control.scenarios.perception_profile import (
     PerceptionProfile,
@@ -60,6 +63,7 @@ class PerceptionParams:
     dropout_rate_hz: float = 0.1
     dropout_s: float = 0.2
     profile: PerceptionProfile | None = None
+    keypoint_hold: bool = True
 
     def __post_init__(self) -> None:
         for name in ("rate_hz", "latency_max_s", "noise_bound_sigmas"):
@@ -82,8 +86,10 @@ class PerceptionParams:
         if self.profile is not None:
             return self.profile.summary() | {"velocity_sigma_mps": self.velocity_sigma,
                                              "velocity_bound_mps": self.velocity_bound,
-                                             "k_sigma": self.noise_bound_sigmas}
-        return {"mode": "parametric", "latency_s": self.latency_s,
+                                             "k_sigma": self.noise_bound_sigmas,
+                                             "keypoint_hold": self.keypoint_hold}
+        return {"mode": "parametric", "keypoint_hold": self.keypoint_hold,
+                "latency_s": self.latency_s,
                 "latency_jitter_s": self.latency_jitter_s,
                 "keypoint_sigma_m": self.keypoint_sigma, "miss_prob": self.miss_prob,
                 "keypoint_miss_prob": self.keypoint_miss_prob,
@@ -143,6 +149,9 @@ def observe(people: list[PersonMotion], params: PerceptionParams, rng: np.random
         errors = [prof.errors[idx] for idx in replay]
         sigmas = [prof.bounds(idx) / params.noise_bound_sigmas for idx in replay]
     missed_frames = rng.random(n_frames) < miss_prob
+    # The hold sees exactly the frames the controller receives, in stamp order (the loop's).
+    holds = {person.track_id: KeypointHold(model.k_sigma * model.velocity_sigma, model.k_sigma)
+             for person in people} if params.keypoint_hold else {}
     out: list[Observation] = []
     for f in range(n_frames):
         stamp = f * frame_dt
@@ -170,9 +179,13 @@ def observe(people: list[PersonMotion], params: PerceptionParams, rng: np.random
                                         confidence=valid.astype(np.float64), valid=valid))
         if missed_frames[f] or in_drop:
             continue
+        if holds:
+            parts = [model.from_skeleton(*holds[sk.track_id].apply(sk)) for sk in skeletons]
+            hitboxes = HitboxArrays.concat(parts, stamp)
+        else:
+            hitboxes = model.from_skeletons(skeletons, stamp)
         out.append(Observation(deliver_s=stamp + latency, stamp_s=stamp, frame_index=f,
-                               hitboxes=model.from_skeletons(skeletons, stamp),
-                               skeletons=tuple(skeletons)))
+                               hitboxes=hitboxes, skeletons=tuple(skeletons)))
     out.sort(key=lambda o: o.deliver_s)
     return tuple(out)
 

@@ -1,0 +1,108 @@
+"""KeypointHold: a lost keypoint carried forward stays inside the bounds its hitboxes report."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from control.safety.hitboxes import LAYOUT, HitboxModel, KeypointHold
+from hri.errors import ConfigError
+from hri.messages import Skeleton3D
+
+# A standing person (COCO-18, metres, z up), right arm forward (as in test_safety_hitboxes).
+STANDING = np.array([
+    [0.00, 0.00, 1.65], [0.00, 0.00, 1.45], [0.00, -0.20, 1.45], [-0.25, -0.25, 1.35],
+    [-0.50, -0.25, 1.25], [0.00, 0.20, 1.45], [0.00, 0.25, 1.15], [0.00, 0.27, 0.90],
+    [0.00, -0.10, 0.95], [0.00, -0.10, 0.50], [0.00, -0.10, 0.08], [0.00, 0.10, 0.95],
+    [0.00, 0.10, 0.50], [0.00, 0.10, 0.08], [-0.05, -0.03, 1.68], [-0.05, 0.03, 1.68],
+    [0.03, -0.07, 1.65], [0.03, 0.07, 1.65],
+])
+
+K = 3.0
+MODEL = HitboxModel(k_sigma=K, velocity_sigma=0.1)
+R_ELBOW, R_WRIST = 3, 4
+FOREARM = [i for i, (a, b, r, _) in enumerate(LAYOUT) if (a, b) == (3, 4)][0]
+
+
+def _sk(kp: np.ndarray, vel: np.ndarray, t: float, valid: np.ndarray, bound: float = 0.03
+        ) -> Skeleton3D:
+    return Skeleton3D(track_id=1, stamp_s=t, frame_index=int(round(t * 30)), keypoints=kp,
+                      covariance=np.tile(np.eye(3) * (bound / K) ** 2, (18, 1, 1)),
+                      velocity=vel, confidence=valid.astype(np.float64), valid=valid)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(0, 100_000), st.floats(0.0, 0.5))
+def test_a_held_keypoint_bounds_the_true_motion_under_the_acceleration_bound(
+        seed: int, tau: float) -> None:
+    rng = np.random.default_rng(seed)
+    hold = KeypointHold(velocity_bound=K * 0.1, k_sigma=K)
+    p = STANDING.copy()
+    v = rng.uniform(-1.0, 1.0, (18, 3))
+    valid = np.ones(18, bool)
+    b, s_v = 0.03, K * 0.1
+
+    def err(n: float) -> np.ndarray:  # a measurement error of norm at most n
+        d = rng.normal(size=(18, 3))
+        out: np.ndarray = d / np.linalg.norm(d, axis=1, keepdims=True) * rng.uniform(0, n, (18, 1))
+        return out
+
+    hold.apply(_sk(p + err(b), v + err(s_v), 1.0, valid, b))
+    # the truth moves on with piecewise-constant acceleration of norm <= the hold's bound
+    steps = 10
+    dt = tau / steps
+    for _ in range(steps):
+        a = rng.normal(size=(18, 3))
+        a *= rng.uniform(0.0, hold.accel, (18, 1)) / np.linalg.norm(a, axis=1, keepdims=True)
+        p, v = p + v * dt + 0.5 * a * dt * dt, v + a * dt
+    lost = np.zeros(18, bool)
+    lost[[3, 4, 9]] = True
+    filled, extra, pos_only = hold.apply(_sk(p, v, 1.0 + tau, ~lost, b))
+    bound = K * np.sqrt(filled.covariance[:, 0, 0])
+    if tau <= hold.position_hold_s:
+        assert filled.valid.all()
+        gap = np.linalg.norm(filled.keypoints[lost] - p[lost], axis=1)
+        assert np.all(gap <= bound[lost] + 1e-9)
+        if tau <= hold.measured_hold_s:
+            assert not pos_only.any()
+            dv = np.linalg.norm(filled.velocity[lost] - v[lost], axis=1)
+            assert np.all(dv <= s_v + extra[lost] + 1e-9)
+        else:
+            assert pos_only[lost].all() and np.all(extra == 0.0)
+    else:
+        assert not filled.valid[lost].any()
+
+
+def test_a_held_forearm_stays_measured_then_unmeasured_then_bone_bounded() -> None:
+    hold = KeypointHold(velocity_bound=K * 0.1, k_sigma=K)
+    vel = np.zeros((18, 3))
+    vel[:, 0] = 0.5
+    valid = np.ones(18, bool)
+    hold.apply(_sk(STANDING, vel, 0.0, valid))
+    lost = valid.copy()
+    lost[[R_ELBOW, R_WRIST]] = False
+    fresh = MODEL.from_skeleton(_sk(STANDING, vel, 0.1, lost))  # no hold: bone-path bound
+    assert not fresh.measured[FOREARM]
+    seen = []
+    for t in (0.1, 0.25, 0.6):
+        hb = MODEL.from_skeleton(*hold.apply(_sk(STANDING + vel * t, vel, t, lost)))
+        seen.append((bool(hb.measured[FOREARM]), float(hb.radius[FOREARM]),
+                     float(hb.speed_sigma[FOREARM])))
+    (m1, r1, s1), (m2, r2, _), (m3, r3, _) = seen
+    assert m1 and s1 > K * 0.1 and r1 < fresh.radius[FOREARM]  # measured hold, tighter
+    assert not m2 and r2 < fresh.radius[FOREARM]  # position-only hold
+    assert not m3 and r3 == pytest.approx(fresh.radius[FOREARM])  # back to the bone path
+
+
+def test_the_hold_refuses_frames_out_of_stamp_order_and_bad_arguments() -> None:
+    hold = KeypointHold(velocity_bound=0.3, k_sigma=K)
+    valid = np.ones(18, bool)
+    hold.apply(_sk(STANDING, np.zeros((18, 3)), 2.0, valid))
+    with pytest.raises(ConfigError, match="stamp order"):
+        hold.apply(_sk(STANDING, np.zeros((18, 3)), 1.0, valid))
+    with pytest.raises(ConfigError, match="k_sigma must be > 0"):
+        KeypointHold(velocity_bound=0.3, k_sigma=0.0)
+    with pytest.raises(ConfigError, match="held_speed_sigma and position_only"):
+        MODEL.from_skeleton(_sk(STANDING, np.zeros((18, 3)), 2.0, valid), np.zeros(3))
