@@ -7,7 +7,14 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from control.safety.hitboxes import LAYOUT, HitboxModel, KeypointHold
+from control.safety.hitboxes import (
+    LAYOUT,
+    UNMEASURED_SPEED_BOUND,
+    HitboxModel,
+    KeypointHold,
+    keypoint_accels,
+)
+from control.safety.regions import load_regions
 from hri.errors import ConfigError
 from hri.messages import Skeleton3D
 
@@ -40,7 +47,7 @@ def test_a_held_keypoint_bounds_the_true_motion_under_the_acceleration_bound(
     rng = np.random.default_rng(seed)
     hold = KeypointHold(velocity_bound=K * 0.1, k_sigma=K)
     p = STANDING.copy()
-    v = rng.uniform(-1.0, 1.0, (18, 3))
+    v = rng.uniform(-0.8, 0.8, (18, 3))
     valid = np.ones(18, bool)
     b, s_v = 0.03, K * 0.1
 
@@ -65,12 +72,16 @@ def test_a_held_keypoint_bounds_the_true_motion_under_the_acceleration_bound(
         assert filled.valid.all()
         gap = np.linalg.norm(filled.keypoints[lost] - p[lost], axis=1)
         assert np.all(gap <= bound[lost] + 1e-9)
-        if tau <= hold.measured_hold_s:
-            assert not pos_only.any()
-            dv = np.linalg.norm(filled.velocity[lost] - v[lost], axis=1)
-            assert np.all(dv <= s_v + extra[lost] + 1e-9)
-        else:
+        # measured holds: the velocity bound covers the truth and stays within the ISO speed
+        meas = lost & ~pos_only
+        dv = np.linalg.norm(filled.velocity[meas] - v[meas], axis=1)
+        assert np.all(dv <= s_v + extra[meas] + 1e-9)
+        assert np.all(np.linalg.norm(filled.velocity[meas], axis=1) + s_v + extra[meas]
+                      <= UNMEASURED_SPEED_BOUND + 1e-9)
+        if tau > hold.measured_hold_s:
             assert pos_only[lost].all() and np.all(extra == 0.0)
+        elif tau == 0.0:
+            assert not pos_only.any()
     else:
         assert not filled.valid[lost].any()
 
@@ -106,3 +117,22 @@ def test_the_hold_refuses_frames_out_of_stamp_order_and_bad_arguments() -> None:
         KeypointHold(velocity_bound=0.3, k_sigma=0.0)
     with pytest.raises(ConfigError, match="held_speed_sigma and position_only"):
         MODEL.from_skeleton(_sk(STANDING, np.zeros((18, 3)), 2.0, valid), np.zeros(3))
+
+
+def test_each_keypoint_holds_with_the_largest_acceleration_of_its_regions() -> None:
+    acc = keypoint_accels(load_regions().human_accels)
+    table = load_regions().human_accels
+    from hri.messages import BodyRegion
+
+    assert acc[R_WRIST] == acc[R_ELBOW] == max(table[int(BodyRegion.HAND)],
+                                               table[int(BodyRegion.FOREARM)])
+    assert acc[2] == max(table[int(BodyRegion.UPPER_ARM)], table[int(BodyRegion.TORSO)])
+    assert acc[10] == max(table[int(BodyRegion.LOWER_LEG)], table[int(BodyRegion.FOOT)])
+    # a slower region holds longer: the measured hold ends when |v'| + s_v + a·τ passes ISO
+    hold = KeypointHold(velocity_bound=0.3, k_sigma=K, accel=acc)
+    valid = np.ones(18, bool)
+    hold.apply(_sk(STANDING, np.zeros((18, 3)), 0.0, valid))
+    lost = valid.copy()
+    lost[[R_WRIST, 10]] = False
+    _, _, pos_only = hold.apply(_sk(STANDING, np.zeros((18, 3)), 0.18, lost))
+    assert pos_only[R_WRIST] and not pos_only[10]

@@ -398,6 +398,22 @@ def _extend_held(extra18: FloatArray, pos18: BoolArray) -> tuple[FloatArray, Boo
     return extra, pos
 
 
+def keypoint_accels(region_accels: FloatArray) -> FloatArray:
+    """Per COCO keypoint (18,) the largest acceleration bound [m/s²] of the regions it bounds.
+
+    region_accels: indexed by `BodyRegion` value (`RegionTable.human_accels`); a keypoint
+    counts for every hitbox of `LAYOUT` it is an endpoint of, directly or through a virtual
+    point (mid-hip, mid-ear, hand tips).
+    """
+    parents = {MID_HIP: (8, 11), MID_EAR: (16, 17), R_HAND_TIP: (4, 3), L_HAND_TIP: (7, 6)}
+    out = np.zeros(N_KEYPOINTS)
+    for a, b, region, _ in LAYOUT:
+        for point in (a, b):
+            for j in parents.get(point, (point,)):
+                out[j] = max(out[j], float(region_accels[int(region)]))
+    return out
+
+
 HOLD_ACCEL_BOUND = 10.0
 """Acceleration bound [m/s²] of a held keypoint: the largest of the region table's
 ``human_accel_bound_mps2`` (hands, forearms), the bound the rules already assume."""
@@ -411,10 +427,13 @@ class KeypointHold:
     """Carries a keypoint the pipeline lost forward from its last measurement (per track).
 
     A keypoint measured at stamp t' at p' with bound b' (k·σ) and velocity v' (error ≤ s_v)
-    and missing at t = t' + τ is, for a body point accelerating at most `accel`,
+    and missing at t = t' + τ is, for a body point accelerating at most `accel` (per keypoint:
+    `keypoint_accels` of the region table, the bound the rules assume),
     - within b' + s_v·τ + accel·τ²/2 of p' + v'·τ, moving at v' within s_v + accel·τ
-      (a *measured hold*, while τ ≤ measured_hold_s: the hitbox keeps its direction-aware
-      speed with the larger uncertainty), else
+      (a *measured hold*, while τ ≤ measured_hold_s and |v'| + s_v + accel·τ ≤ the ISO speed
+      an unmeasured hitbox gets, `UNMEASURED_SPEED_BOUND`: the rules let a measured person
+      accelerate only up to max(ISO speed, measured speed), so the hold is then never looser
+      than falling back to unmeasured), else
     - within b' + speed_bound·τ of p' (a *position-only hold*, while τ ≤ position_hold_s:
       the hitbox is unmeasured, ISO speed, but not inflated by the whole bone path when the
       hold is tighter; `HitboxModel.from_skeleton` takes the smaller of the two bounds).
@@ -425,17 +444,22 @@ class KeypointHold:
 
     velocity_bound: float
     k_sigma: float
-    accel: float = HOLD_ACCEL_BOUND
+    accel: float | FloatArray = HOLD_ACCEL_BOUND
     speed_bound: float = HOLD_SPEED_BOUND
     measured_hold_s: float = 0.2
     position_hold_s: float = 0.5
     _seen: dict[int, tuple[FloatArray, FloatArray, FloatArray, FloatArray]] = field(
         default_factory=dict, repr=False)
     _stamp: float = field(default=-np.inf, repr=False)
+    _accel: FloatArray = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
-        for name in ("velocity_bound", "accel", "speed_bound", "measured_hold_s",
-                     "position_hold_s"):
+        acc = np.broadcast_to(np.asarray(self.accel, dtype=np.float64), (N_KEYPOINTS,))
+        if not np.all(acc >= 0.0):
+            raise ConfigError(f"keypoint hold accel must be >= 0 m/s² (one or {N_KEYPOINTS}), "
+                              f"got {self.accel}")
+        self._accel = acc.copy()
+        for name in ("velocity_bound", "speed_bound", "measured_hold_s", "position_hold_s"):
             if not getattr(self, name) >= 0.0:
                 raise ConfigError(f"keypoint hold {name} must be >= 0, got "
                                   f"{getattr(self, name)}")
@@ -467,7 +491,10 @@ class KeypointHold:
         stamp0[valid], p0[valid], v0[valid], b0[valid] = t, kp[valid], vel[valid], bound[valid]
         self._seen[skeleton.track_id] = (stamp0, p0, v0, b0)
         tau = t - stamp0
-        meas = ~valid & (tau <= self.measured_hold_s)
+        acc = self._accel
+        meas = ~valid & (tau <= self.measured_hold_s) & (
+            np.linalg.norm(v0, axis=1) + self.velocity_bound + acc * tau
+            <= UNMEASURED_SPEED_BOUND)
         pos = ~valid & ~meas & (tau <= self.position_hold_s)
         extra = np.zeros(N_KEYPOINTS)
         if not (meas.any() or pos.any()):
@@ -477,8 +504,8 @@ class KeypointHold:
         kp[meas] = p0[meas] + v0[meas] * tm
         vel[meas] = v0[meas]
         bound[meas] = (b0[meas] + self.velocity_bound * tm[:, 0]
-                       + 0.5 * self.accel * tm[:, 0] ** 2)
-        extra[meas] = self.accel * tm[:, 0]
+                       + 0.5 * acc[meas] * tm[:, 0] ** 2)
+        extra[meas] = acc[meas] * tm[:, 0]
         kp[pos], vel[pos] = p0[pos], 0.0
         bound[pos] = b0[pos] + self.speed_bound * tp
         held = meas | pos

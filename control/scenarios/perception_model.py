@@ -32,7 +32,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from control.safety.hitboxes import HitboxArrays, HitboxModel, KeypointHold
+from control.safety.hitboxes import HitboxArrays, HitboxModel, KeypointHold, keypoint_accels
+from control.safety.regions import load_regions
 from control.scenarios.people import PersonMotion
 from control.scenarios.perception_profile import (
     PerceptionProfile,
@@ -150,8 +151,10 @@ def observe(people: list[PersonMotion], params: PerceptionParams, rng: np.random
         sigmas = [prof.bounds(idx) / params.noise_bound_sigmas for idx in replay]
     missed_frames = rng.random(n_frames) < miss_prob
     # The hold sees exactly the frames the controller receives, in stamp order (the loop's).
-    holds = {person.track_id: KeypointHold(model.k_sigma * model.velocity_sigma, model.k_sigma)
-             for person in people} if params.keypoint_hold else {}
+    accels = keypoint_accels(load_regions().human_accels) if params.keypoint_hold else None
+    holds = {person.track_id: KeypointHold(model.k_sigma * model.velocity_sigma, model.k_sigma,
+                                           accel=accels)
+             for person in people} if accels is not None else {}
     out: list[Observation] = []
     for f in range(n_frames):
         stamp = f * frame_dt
