@@ -27,6 +27,7 @@ import numpy as np
 from control.loop import TimeTriggeredLoop
 from hri.errors import ConfigError, choices
 from hri.pipeline.config import NODE_NAMES, CellConfig
+from hri.pipeline.memory import HeapTrimmer, limit_arenas
 from hri.pipeline.nodes.controller import ControllerNode
 from hri.pipeline.nodes.perception import PerceptionNode, make_detector
 from hri.pipeline.nodes.safety import SafetyNode, safety_params
@@ -199,6 +200,10 @@ def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
     """
     if name not in NODE_NAMES:
         raise ConfigError(f"unknown node {name!r}; accepted: {choices(NODE_NAMES)}")
+    if name == "perception":
+        # before any thread allocates (zenoh, network runtime, pose workers): see
+        # hri.pipeline.memory; a process that already runs threads keeps its limit
+        limit_arenas(PERCEPTION_ARENAS)
     origin = play_origin() if origin is None else origin
     scene = build_scene(cfg, None)
     clock = PlayClock(origin, scene.timeline.start_s)
@@ -229,10 +234,12 @@ def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
             if on_built is not None:
                 on_built(BuiltNode(name, perception, clock, pace))
             next_report = clock.now() + REPORT_S
+            trimmer = HeapTrimmer(TRIM_S)
             for item in frames:
                 if stop.is_set():
                     break
                 perception.step(item)
+                trimmer.maybe_trim(clock.now())
                 if clock.now() >= next_report:
                     _report_perception(perception, pace, camera)
                     next_report += REPORT_S
@@ -267,6 +274,13 @@ def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
         log.info("node stopped", extra={"node": name})
     return 0
 
+
+PERCEPTION_ARENAS = 2
+"""glibc malloc arenas of the perception process (default 8 per core): measured in-process on
+the soak's cell, 2 arenas hold ~100 MiB less at the same speed (tools/soak.py --in-process)."""
+TRIM_S = 10.0
+"""The perception node returns its free heap pages to the system this often [s] (the frees
+of its pose threads otherwise stay resident: the soak's step-wise RSS growth)."""
 
 REPORT_S = 10.0
 """A live perception node logs its counters this often [s]: nothing it drops goes unreported."""
