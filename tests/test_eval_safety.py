@@ -74,6 +74,11 @@ def test_cli_writes_the_json(tmp_path: Path) -> None:
     data = json.loads(out.read_text())
     assert data["seed"] == 5 and data["scenarios"] == 1
     assert set(data["controllers"]) == {"hri", "unguarded"}
+    assert data["perception"]["keypoint_hold"] is True
+    assert data["perception"]["uncertainty_mode"] in ("coverage", "per-frame", "per-frame-floor")
+    rc = main(["eval", "safety", "--scenarios", "1", "--seed", "5", "--duration", "2",
+               "--controllers", "unguarded", "--no-keypoint-hold", "--json", str(out)])
+    assert rc == 0 and json.loads(out.read_text())["perception"]["keypoint_hold"] is False
 
 
 def test_bad_arguments_are_refused() -> None:
