@@ -23,6 +23,16 @@ The JSON is rewritten after every window, so an interrupted soak still leaves it
 stops by itself after ``--minutes`` (or on SIGINT/SIGTERM).
 
     nice -n 10 .venv/bin/python tools/soak.py --minutes 30 --json results/soak-30min.json
+
+``--in-process FRAMES`` instead steps the perception node's own objects (`PerceptionNode` on
+the cell's detector, no zenoh, no pacing) over FRAMES frames of the looped recording as fast
+as they run, every ``every``-th tick of the bounce, sampling this process's RSS every
+``--sample-frames`` frames, and with ``--tracemalloc`` the traced Python heap (numpy
+included) and its largest growths; ``--arenas N`` / ``--trim-s S`` apply the node's glibc
+settings (`hri.pipeline.memory`; 0 = off, default: what the live node uses), so the
+allocator's share of the growth is measured apart from the live heap's:
+
+    nice -n 10 .venv/bin/python tools/soak.py --in-process 4000 --arenas 0 --trim-s 0
 """
 
 from __future__ import annotations
@@ -92,7 +102,21 @@ def main() -> int:
     parser.add_argument("--json", type=Path, default=None)
     parser.add_argument("--analyse", type=Path, default=None, metavar="REPORT.json",
                         help="only recompute the trends of a saved report (rewritten in place)")
+    parser.add_argument("--in-process", type=int, default=0, metavar="FRAMES",
+                        help="step the perception node in this process for FRAMES frames")
+    parser.add_argument("--sample-frames", type=int, default=250)
+    parser.add_argument("--arenas", type=int, default=None,
+                        help="glibc malloc arenas (in-process; 0 = glibc default)")
+    parser.add_argument("--trim-s", type=float, default=None,
+                        help="heap trim period [s] (in-process; 0 = never)")
+    parser.add_argument("--sample-trimmed", action="store_true",
+                        help="also sample RSS right after a heap trim (in-process): the "
+                             "memory in use, without the free memory glibc holds")
+    parser.add_argument("--tracemalloc", action="store_true",
+                        help="trace the Python heap (in-process; slows it ~3x)")
     args = parser.parse_args()
+    if args.in_process > 0:
+        return in_process(args)
     if args.analyse is not None:
         saved: dict[str, Any] = json.loads(args.analyse.read_text())
         _finish(saved, None, None)
@@ -213,6 +237,82 @@ def main() -> int:
     print(json.dumps({k: v for k, v in report.items() if k not in ("windows", "rss_samples")},
                      indent=1))
     return 0 if sup.failed is None else 1
+
+
+def in_process(args: argparse.Namespace) -> int:
+    """Step the perception node over the looped recording in this process; RSS per sample."""
+    from hri.pipeline import live
+    from hri.pipeline.memory import HeapTrimmer, limit_arenas, trim_heap
+    from hri.pipeline.memory import rss_mib as own_rss
+
+    arenas = live.PERCEPTION_ARENAS if args.arenas is None else args.arenas
+    trim_s = live.TRIM_S if args.trim_s is None else args.trim_s
+    if arenas > 0:  # first, before any thread exists
+        limit_arenas(arenas)
+    import tracemalloc
+
+    from hri.pipeline.config import CellConfig, load_cell_config
+    from hri.pipeline.nodes.perception import PerceptionNode, make_detector
+    from hri.pipeline.nodes.source import SourceItem
+    from hri.pipeline.replay import build_scene
+    from perception.recording import RigFrame
+
+    cfg = load_cell_config(args.config) if args.config is not None else CellConfig()
+    scene = build_scene(cfg, None)
+    src, tl = scene.source, scene.timeline
+    cache = {it.frame.frame_index: dict(it.frame.views) for it in live.replace_loop(src)}
+    det = make_detector(cfg.perception, src.recording, cfg.source.image_scale, src.rig,
+                        src.fps)
+    node = PerceptionNode(cfg.perception, src.rig, det, None)
+    trimmer = HeapTrimmer(trim_s) if trim_s > 0 else None
+    report: dict[str, Any] = {
+        "mode": "in-process", "frames": args.in_process, "arenas": arenas, "trim_s": trim_s,
+        "detector": cfg.perception.detector, "every": cfg.perception.every,
+        "rss_start_mib": round(own_rss(), 2), "samples": []}
+    if args.tracemalloc:
+        tracemalloc.start(4)
+    base: tracemalloc.Snapshot | None = None
+    t0 = time.monotonic()
+    for i in range(args.in_process):
+        tick = i * cfg.perception.every
+        index, direction = tl.position(tick)
+        node.step(SourceItem(RigFrame(views=cache[index], stamp_s=tl.start_s + tick / tl.fps,
+                                      frame_index=index), tick, direction))
+        if trimmer is not None:
+            trimmer.maybe_trim(time.monotonic())
+        if i % args.sample_frames == 0 or i == args.in_process - 1:
+            sample = {"frame": i, "t_s": round(time.monotonic() - t0, 1),
+                      "rss_mib": round(own_rss(), 2)}
+            if args.sample_trimmed:
+                trim_heap()
+                sample["rss_trimmed_mib"] = round(own_rss(), 2)
+            if args.tracemalloc:
+                sample["traced_mib"] = round(tracemalloc.get_traced_memory()[0] / 2**20, 3)
+                if base is None and i >= 2 * args.sample_frames:
+                    base = tracemalloc.take_snapshot()
+            report["samples"].append(sample)
+            print(json.dumps(sample), flush=True)
+    if base is not None:
+        top = tracemalloc.take_snapshot().compare_to(base, "traceback")[:5]
+        report["traced_growth"] = [{"kib": round(st.size_diff / 1024, 1),
+                                    "count": st.count_diff,
+                                    "where": st.traceback.format()[-6:]} for st in top]
+    # least squares over the second half (a trimmed heap is a sawtooth: no end-to-end diff);
+    # "slope_per_min" of `trend` here is per 1000 frames
+    s = [x for x in report["samples"] if x["frame"] >= report["samples"][-1]["frame"] / 2]
+    report["rss_trend_second_half_per_1000_frames"] = trend(
+        np.array([x["frame"] / 1000 for x in s], dtype=float),
+        np.array([x["rss_mib"] for x in s], dtype=float))
+    if args.sample_trimmed:
+        report["rss_trimmed_trend_second_half_per_1000_frames"] = trend(
+            np.array([x["frame"] / 1000 for x in s], dtype=float),
+            np.array([x["rss_trimmed_mib"] for x in s], dtype=float))
+    report["trims"] = 0 if trimmer is None else trimmer.trims
+    text = json.dumps(report, indent=1)
+    if args.json is not None:
+        args.json.write_text(text + "\n")
+    print(json.dumps({k: v for k, v in report.items() if k != "samples"}, indent=1))
+    return 0
 
 
 def _finish(report: dict[str, Any], sup: Any, sub: Any) -> None:
