@@ -53,6 +53,12 @@ def test_trimmer_trims_once_per_period() -> None:
     assert not done[0]
 
 
+@pytest.mark.skipif(not glibc, reason="glibc only")
+def test_arena_limit_is_accepted_by_glibc() -> None:
+    """mallopt takes the limit (64: above glibc's default here, so this process is unchanged)."""
+    assert limit_arenas(64)
+
+
 def test_bad_settings_are_refused() -> None:
     """Arena limit and period out of range raise ConfigError saying what is accepted."""
     with pytest.raises(ConfigError, match="accepted: >= 1"):

@@ -203,7 +203,9 @@ def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
     if name == "perception":
         # before any thread allocates (zenoh, network runtime, pose workers): see
         # hri.pipeline.memory; a process that already runs threads keeps its limit
-        limit_arenas(PERCEPTION_ARENAS)
+        limited = limit_arenas(PERCEPTION_ARENAS)
+        log.info("allocator", extra={"node": name, "malloc_arenas": PERCEPTION_ARENAS,
+                                     "accepted": limited, "trim_s": TRIM_S})
     origin = play_origin() if origin is None else origin
     scene = build_scene(cfg, None)
     clock = PlayClock(origin, scene.timeline.start_s)
