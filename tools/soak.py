@@ -264,7 +264,15 @@ def in_process(args: argparse.Namespace) -> int:
     det = make_detector(cfg.perception, src.recording, cfg.source.image_scale, src.rig,
                         src.fps)
     node = PerceptionNode(cfg.perception, src.rig, det, None)
-    trimmer = HeapTrimmer(trim_s) if trim_s > 0 else None
+    trim_ms: list[float] = []
+
+    def timed_trim() -> bool:
+        t = time.perf_counter()
+        done = trim_heap()
+        trim_ms.append(1e3 * (time.perf_counter() - t))
+        return done
+
+    trimmer = HeapTrimmer(trim_s, timed_trim) if trim_s > 0 else None
     report: dict[str, Any] = {
         "mode": "in-process", "frames": args.in_process, "arenas": arenas, "trim_s": trim_s,
         "detector": cfg.perception.detector, "every": cfg.perception.every,
@@ -308,6 +316,7 @@ def in_process(args: argparse.Namespace) -> int:
             np.array([x["frame"] / 1000 for x in s], dtype=float),
             np.array([x["rss_trimmed_mib"] for x in s], dtype=float))
     report["trims"] = 0 if trimmer is None else trimmer.trims
+    report["trim_ms"] = {"p50": _pct(trim_ms, 50), "max": max(trim_ms, default=math.nan)}
     text = json.dumps(report, indent=1)
     if args.json is not None:
         args.json.write_text(text + "\n")

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import ctypes
 import ctypes.util
+import functools
 import math
 from collections.abc import Callable
 from pathlib import Path
@@ -21,7 +22,9 @@ from hri.errors import ConfigError
 M_ARENA_MAX = -8  # glibc <malloc.h> mallopt parameter number
 
 
+@functools.cache
 def _libc() -> ctypes.CDLL | None:
+    # once: a CDLL per call would build new function-pointer classes each time
     name = ctypes.util.find_library("c")
     if name is None:
         return None
