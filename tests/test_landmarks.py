@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Literal
 
 import cv2
 import numpy as np
@@ -109,6 +110,10 @@ def test_coco18_mapping_neck_and_off_image_parts() -> None:
     assert conf[CocoPart.NECK] == min(vis[11], vis[12])
     assert np.isnan(kp[CocoPart.R_ANKLE]).all() and conf[CocoPart.R_ANKLE] == 0.0
     assert np.array_equal(np.isfinite(kp[:, 0]), conf > 0)
+    vis[13] = 0.3  # left elbow hidden
+    kp, conf = to_coco18(lm, vis, (100, 100), min_visibility=0.5)
+    assert np.isnan(kp[CocoPart.L_ELBOW]).all() and conf[CocoPart.L_ELBOW] == 0.0
+    assert np.array_equal(np.isfinite(kp[:, 0]), conf >= 0.5)
 
 
 finite_kp = st.lists(st.tuples(st.floats(0.0, 500.0), st.floats(0.0, 500.0)), min_size=18,
@@ -162,6 +167,8 @@ def test_model_errors_name_what_is_accepted(tmp_path: Path) -> None:
         LandmarkModel(tmp_path / "none.tflite")
     with pytest.raises(InputDataError, match="accepted: 'f32', 'bf16'"):
         LandmarkModel("full", precision="f16")  # type: ignore[arg-type]
+    with pytest.raises(InputDataError, match=r"min_visibility 1.0; accepted: \[0, 1\)"):
+        LandmarkModel("full", min_visibility=1.0)
 
 
 Frame = tuple[np.ndarray, np.ndarray]
@@ -206,12 +213,12 @@ def model() -> LandmarkModel:
     return LandmarkModel("full", threads=1)
 
 
-@pytest.mark.parametrize("index", [50, 99])
+@pytest.mark.parametrize(("index", "passes"), [(50, 1), (99, 1), (99, 2)])
 def test_refine_finds_the_subject_on_a_real_frame(model: LandmarkModel,
                                                   cam01_frames: dict[int, Frame],
-                                                  index: int) -> None:
+                                                  index: int, passes: Literal[1, 2]) -> None:
     image, ref = cam01_frames[index]
-    kp, conf = model.refine(image, _box(ref))
+    kp, conf = model.refine(image, _box(ref), passes=passes)
     assert kp.shape == (18, 2) and conf.shape == (18,)
     assert np.array_equal(np.isfinite(kp[:, 0]), conf > 0)
     err = np.linalg.norm(kp[LIMB_PARTS] - ref[LIMB_PARTS], axis=1)
@@ -238,6 +245,12 @@ def test_tracking_roi_follows_the_person(model: LandmarkModel,
     moved = np.linalg.norm(second.keypoints_px[LIMB_PARTS] - first.keypoints_px[LIMB_PARTS],
                            axis=1)
     assert np.nanmedian(moved) < 5.0
+
+
+def test_refine_accepts_one_or_two_passes(model: LandmarkModel) -> None:
+    grey = np.full((480, 270, 3), 128, dtype=np.uint8)
+    with pytest.raises(InputDataError, match="passes 3; accepted: 1, 2"):
+        model.refine(grey, (10.0, 10.0, 100.0, 300.0), passes=3)  # type: ignore[arg-type]
 
 
 def test_an_empty_crop_has_no_person(model: LandmarkModel) -> None:

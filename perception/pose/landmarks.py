@@ -6,7 +6,10 @@ region its previous landmarks predict), MediaPipe's BlazePose landmark model (Ap
 mapped to COCO-18 pixels of the original image. OpenVINO reads the TFLite file directly: no
 TensorFlow, no MediaPipe runtime. Measured on the Pose2Sim "Balancing" views (Z3 notes): alone
 it has a higher median error than our network against OpenPose but 2-4x fewer gross errors, so
-`fuse_keypoints` keeps our joints and takes BlazePose's where ours are missing or far off.
+`fuse_keypoints` keeps our joints and takes BlazePose's where ours are missing or far off
+(offline: 2D gross errors 28 -> 14-18 %). A prototype: not wired into the pipeline, where a
+first try (every detection refined and fused) lowered the MPJPE but lost the subject in some
+frames (Z3 notes).
 
 Facts of the model (read from the file and MediaPipe's graph configs): input `input_1`
 (1, 256, 256, 3) RGB float in [0, 1], a square crop of the person (MediaPipe: side = 1.25 x
@@ -127,7 +130,8 @@ class LandmarkModel:
     """
 
     def __init__(self, path: Path | LandmarkVariant = "full", threads: int = 1,
-                 precision: Precision = "bf16", *, min_presence: float = 0.5) -> None:
+                 precision: Precision = "bf16", *, min_presence: float = 0.5,
+                 min_visibility: float = 0.5) -> None:
         import openvino as ov  # optional (the `perception` extra)
 
         model_path = _model_path(path)
@@ -136,8 +140,9 @@ class LandmarkModel:
         if precision not in PRECISIONS:
             raise InputDataError(f"unknown precision {precision!r}; accepted: "
                                  f"{choices(PRECISIONS)}")
-        if not 0.0 <= min_presence < 1.0:
-            raise InputDataError(f"min_presence {min_presence}; accepted: [0, 1)")
+        for name, value in (("min_presence", min_presence), ("min_visibility", min_visibility)):
+            if not 0.0 <= value < 1.0:
+                raise InputDataError(f"{name} {value}; accepted: [0, 1)")
         core = ov.Core()
         compiled = core.compile_model(core.read_model(str(model_path)), "CPU", {
             "INFERENCE_NUM_THREADS": threads,
@@ -148,6 +153,7 @@ class LandmarkModel:
         })
         self.model_path = model_path
         self.min_presence = min_presence
+        self.min_visibility = min_visibility
         self.precision_used = str(compiled.get_property("INFERENCE_PRECISION_HINT").to_string())
         self._outputs = (compiled.output("Identity"), compiled.output("Identity_1"),
                          compiled.output("Identity_3"))
@@ -155,14 +161,24 @@ class LandmarkModel:
         # First use before any worker thread touches it (see OpenVinoBackend).
         self._request.infer({0: np.zeros((1, NET_SIZE, NET_SIZE, 3), dtype=np.float32)})
 
-    def refine(self, image_bgr: np.ndarray, box_xyxy: tuple[float, float, float, float]
-               ) -> tuple[FloatArray, FloatArray]:
+    def refine(self, image_bgr: np.ndarray, box_xyxy: tuple[float, float, float, float], *,
+               passes: Literal[1, 2] = 2) -> tuple[FloatArray, FloatArray]:
         """COCO-18 keypoints (18, 2) [px] (NaN = missing) and confidence (18,) of the person in box.
 
-        box_xyxy: the person's keypoint box in image pixels (e.g. `Pose2D.bbox_px()`); the crop
-        is an upright square of 1.25 x its long side.
+        box_xyxy: the person's keypoint box in image pixels (e.g. `Pose2D.bbox_px()`); the first
+        crop is an upright square of 1.25 x its long side. passes=2 runs the network again on
+        the crop its first landmarks predict (hip-centred, rotated upright), as MediaPipe's
+        tracking does from frame to frame: with the boxes of our network's detections the
+        2D median went 5.2 -> 4.4 px and gross errors 38 -> 25 % (full model; Z3 notes).
+        A caller that keeps `Landmarks.next_roi` per track gets the same with one pass.
         """
+        if passes not in (1, 2):
+            raise InputDataError(f"passes {passes!r}; accepted: 1, 2")
         result = self.refine_roi(image_bgr, LandmarkRoi.from_box(box_xyxy))
+        if passes == 2 and result.next_roi is not None:
+            second = self.refine_roi(image_bgr, result.next_roi)
+            if second.next_roi is not None:  # still a person there
+                result = second
         return result.keypoints_px, result.confidence
 
     def refine_roi(self, image_bgr: np.ndarray, roi: LandmarkRoi) -> Landmarks:
@@ -184,7 +200,7 @@ class LandmarkModel:
         image_xy = _net_to_image(affine, net_xy - 0.5)
         visibility = 1.0 / (1.0 + np.exp(-raw[:N_LANDMARKS, 3]))
         keypoints, confidence = to_coco18(image_xy[:N_LANDMARKS], visibility,
-                                          (image.shape[1], image.shape[0]))
+                                          (image.shape[1], image.shape[0]), self.min_visibility)
         return Landmarks(keypoints, confidence, presence, tracking_roi(image_xy))
 
 
@@ -256,12 +272,14 @@ def tracking_roi(image_xy: FloatArray) -> LandmarkRoi | None:
     return LandmarkRoi((float(centre[0]), float(centre[1])), 2.0 * ROI_SCALE * radius, rotation)
 
 
-def to_coco18(landmarks_px: FloatArray, visibility: FloatArray,
-              image_size_px: tuple[int, int]) -> tuple[FloatArray, FloatArray]:
+def to_coco18(landmarks_px: FloatArray, visibility: FloatArray, image_size_px: tuple[int, int],
+              min_visibility: float = 0.0) -> tuple[FloatArray, FloatArray]:
     """COCO-18 keypoints (18, 2) and confidence (18,) from 33 BlazePose landmarks (33, 2), (33,).
 
-    A keypoint outside the (width, height) image is missing (NaN, confidence 0); the neck is
-    the shoulders' midpoint with the smaller of their confidences.
+    A keypoint outside the (width, height) image or less visible than min_visibility is
+    missing (NaN, confidence 0): BlazePose places every landmark, also the hidden ones of a
+    person cut by the image edge. The neck is the shoulders' midpoint with the smaller of
+    their confidences.
     """
     lm = np.asarray(landmarks_px, dtype=np.float64)
     vis = np.asarray(visibility, dtype=np.float64)
@@ -279,7 +297,7 @@ def to_coco18(landmarks_px: FloatArray, visibility: FloatArray,
     with np.errstate(invalid="ignore"):
         inside = ((keypoints[:, 0] >= -0.5) & (keypoints[:, 0] <= width - 0.5)
                   & (keypoints[:, 1] >= -0.5) & (keypoints[:, 1] <= height - 0.5)
-                  & (confidence > 0))
+                  & (confidence > 0) & (confidence >= min_visibility))
     keypoints[~inside] = np.nan
     confidence[~inside] = 0.0
     return keypoints, confidence
@@ -311,8 +329,9 @@ def fuse_keypoints(primary_px: FloatArray, primary_conf: FloatArray, refined_px:
     """Keep the primary network's keypoint unless it is missing or the refiner disagrees.
 
     All arrays (18, 2) / (18,); a keypoint is the refiner's where the primary one is missing
-    or more than gate_px away from it (8 px at a 480 px high image measured best of what was
-    tried: 2D median 3.51 -> 3.40 px, gross errors 28 % -> 6 % with the heavy model).
+    or more than gate_px away from it (8 px at a 480 px high image, the gross-error bar; on
+    the Balancing crops: 2D median 3.51 -> 3.48 px, gross errors 28 -> 14 % with the heavy
+    model, 3.60 px / 18 % with full, both with 2 passes on our network's boxes).
     """
     if not gate_px > 0:
         raise InputDataError(f"gate_px {gate_px}; accepted: > 0")
