@@ -5,6 +5,13 @@ over the 18 keypoints; it is the same filter as filterpy's `KalmanFilter(dim_x=6
 with F = [[I, dt·I], [0, I]], H = [I 0] and the continuous white-noise-acceleration Q, which
 the tests check step by step. Measurements carry their own covariance (from triangulation);
 a Mahalanobis gate drops outliers, and a keypoint that keeps failing the gate is restarted.
+
+Re-acquisition: a keypoint that was gated, or not measured for longer than max_age_s, starts
+afresh at its next measurement (position from the data, velocity unknown) instead of being
+fused — a fusion across a gap, with the covariance grown by then, would pass almost anything
+and turn the jump into a velocity that the prediction then follows. A keypoint that starts
+after the track's first update is reported only once `confirm_updates` updates in a row
+support it (one chance agreement of two views' wrong detections is not published).
 """
 
 from __future__ import annotations
@@ -29,7 +36,12 @@ class KalmanParams:
     accel_std: std of the white acceleration noise [m/s²] (spectral density accel_std² · s);
     init_vel_std: initial velocity std [m/s]; gate: Mahalanobis² threshold of an update;
     restart_after: consecutive gated updates after which a keypoint restarts from the data;
-    max_age_s: a keypoint not updated for this long [s] is reported invalid.
+    max_age_s: a keypoint not updated for this long [s] is reported invalid;
+    confirm_updates: updates in a row a keypoint (re)started after the first update needs
+    before it is reported (1 = at once);
+    hide_contested: a keypoint whose measurement failed the gate is not reported until a
+    measurement agrees with it again (the data and the prediction disagree: either may be
+    the wrong one).
     """
 
     accel_std: float = 8.0
@@ -37,6 +49,8 @@ class KalmanParams:
     gate: float = CHI2_3DOF_999
     restart_after: int = 3
     max_age_s: float = 0.5
+    confirm_updates: int = 2
+    hide_contested: bool = True
 
     def __post_init__(self) -> None:
         for name in ("accel_std", "init_vel_std", "gate", "max_age_s"):
@@ -46,6 +60,9 @@ class KalmanParams:
         if self.restart_after < 1:
             raise InputDataError(
                 f"KalmanParams.restart_after is {self.restart_after}; accepted: >= 1")
+        if self.confirm_updates < 1:
+            raise InputDataError(
+                f"KalmanParams.confirm_updates is {self.confirm_updates}; accepted: >= 1")
 
 
 @dataclass(frozen=True)
@@ -90,6 +107,8 @@ class KeypointKalman:
         self.initialised = np.zeros(n, dtype=bool)
         self.last_update_s = np.full(n, -np.inf)
         self.misses = np.zeros(n, dtype=np.int64)
+        self.support = np.zeros(n, dtype=np.int64)  # updates in a row since the last start
+        self.updates = 0  # update calls so far
         self.stamp_s: float | None = None
         self.gated = 0  # total updates dropped by the gate
 
@@ -121,6 +140,9 @@ class KeypointKalman:
         if self.stamp_s is None:
             raise InputDataError("Kalman update before the first predict(stamp_s)")
         start = ok & ~self.initialised
+        first = self.updates == 0
+        self.updates += 1
+        stale = (self.stamp_s - self.last_update_s) > self.params.max_age_s
         innov = z - self.x[:, :3]
         S = self.P[:, :3, :3] + R
         S_inv = np.linalg.inv(S)
@@ -130,7 +152,9 @@ class KeypointKalman:
         self.misses = np.where(failed, self.misses + 1, np.where(pass_gate, 0, self.misses))
         restart = failed & (self.misses >= self.params.restart_after)
         self.gated += int((failed & ~restart).sum())
-        fuse = pass_gate
+        # back after a gap or after gated measurements: start afresh rather than fuse
+        reacquire = pass_gate & ((self.misses > 0) | stale)
+        fuse = pass_gate & ~reacquire
         if fuse.any():
             K = self.P[:, :, :3] @ S_inv  # (n, 6, 3)
             x_new = self.x + np.einsum("kij,kj->ki", K, innov)
@@ -140,7 +164,7 @@ class KeypointKalman:
             P_new = IKH @ self.P @ IKH.transpose(0, 2, 1) + K @ R @ K.transpose(0, 2, 1)
             self.x = np.where(fuse[:, None], x_new, self.x)
             self.P = np.where(fuse[:, None, None], P_new, self.P)
-        fresh = start | restart
+        fresh = start | restart | reacquire
         if fresh.any():
             v0 = self.params.init_vel_std**2 * np.eye(3)
             P0 = np.zeros((self.n, 6, 6))
@@ -151,6 +175,12 @@ class KeypointKalman:
             self.misses[fresh] = 0
             self.initialised |= fresh
         used = fuse | fresh
+        # support: a fusion adds one; a start counts as one, or as confirmed in the first update
+        confirmed = self.params.confirm_updates
+        self.support = np.where(fuse, self.support + 1, self.support)
+        self.support = np.where(fresh, confirmed if first else 1, self.support)
+        if self.params.hide_contested:
+            self.support = np.where(failed & ~restart, 0, self.support)
         self.last_update_s = np.where(used, self.stamp_s, self.last_update_s)
         return np.asarray(used)
 
@@ -174,7 +204,8 @@ class KeypointKalman:
     def _state(self, x: FloatArray, P: FloatArray, dt: float) -> KeypointState:
         t = self.stamp_s if self.stamp_s is not None else 0.0
         age = t - self.last_update_s
-        valid = self.initialised & (age <= self.params.max_age_s)
+        valid = self.initialised & (age <= self.params.max_age_s) \
+            & (self.support >= self.params.confirm_updates)
         return KeypointState(position=np.where(valid[:, None], x[:, :3], 0.0),
                              velocity=np.where(valid[:, None], x[:, 3:], 0.0),
                              covariance=np.where(valid[:, None, None], P[:, :3, :3], np.eye(3)),

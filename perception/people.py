@@ -73,6 +73,8 @@ class PeopleConfig:
     is a mismatch (a limb of someone else, a left/right swap) and is dropped;
     bone_gate: drop a keypoint that makes a limb segment longer or shorter than any human's
     (`BONES`);
+    reach_gate: drop a keypoint farther from the person's other keypoints (this frame's and the
+    track's prediction) than its limbs can reach (`reach_plausible`);
     fix_left_right: swap a view's left/right limb labels when the swap fits the track better;
     fragment_gate_px: a tracked person's missing parts are taken from other (untracked)
     detections of the view within this distance [px] of the track's prediction (0 = off);
@@ -92,6 +94,7 @@ class PeopleConfig:
     min_keypoints: int = 6
     max_body_radius_m: float = 1.2
     bone_gate: bool = True
+    reach_gate: bool = True
     fix_left_right: bool = True
     fragment_gate_px: float = 12.0
     depth_rel_std: float = 0.02
@@ -190,6 +193,65 @@ BONES: tuple[tuple[int, int, float, float], ...] = (
     (8, 9, 0.22, 0.70), (9, 10, 0.22, 0.70), (11, 12, 0.22, 0.70), (12, 13, 0.22, 0.70),
     (2, 5, 0.18, 0.60), (8, 11, 0.10, 0.50), (1, 2, 0.08, 0.35), (1, 5, 0.08, 0.35),
 )
+
+
+# Upper bounds only [m], closing the tree of BONES over torso and head (neck to hip ≈ 0.30,
+# neck to nose ≈ 0.12 of stature, generous as above).
+_REACH_LINKS: tuple[tuple[int, int, float], ...] = (
+    (1, 8, 0.80), (1, 11, 0.80), (1, 0, 0.35), (0, 14, 0.12), (0, 15, 0.12),
+    (14, 16, 0.18), (15, 17, 0.18),
+)
+
+
+def _reach_table() -> FloatArray:
+    """Longest possible distance (18, 18) [m] between two keypoints.
+
+    The shortest path of upper bounds through the skeleton (triangle inequality along the limbs).
+    """
+    n = N_KEYPOINTS
+    reach = np.full((n, n), np.inf)
+    np.fill_diagonal(reach, 0.0)
+    for a, b, hi in [(a, b, hi) for a, b, _, hi in BONES] + list(_REACH_LINKS):
+        reach[a, b] = reach[b, a] = min(reach[a, b], hi)
+    for k in range(n):
+        reach = np.minimum(reach, reach[:, k:k + 1] + reach[k:k + 1, :])
+    return reach
+
+
+REACH_M = _reach_table()
+
+
+def reach_plausible(tri: Triangulated, track: TrackPrediction | None = None,
+                    slack_m: float = 0.15) -> Triangulated:
+    """Drop keypoints farther from another keypoint than the limbs between them can reach.
+
+    Two views' wrong detections can agree epipolar-wise by chance; when the keypoint's neighbours
+    are missing the bone test cannot see it, but its distance to any other keypoint of the same
+    person (this frame's, or the track's prediction for keypoints this frame lacks, with
+    slack_m for the prediction's own error) is bounded by `REACH_M`. Keypoints are dropped
+    greedily: most violations first, the less confident one on a tie.
+    """
+    valid = tri.valid.copy()
+    if not valid.any() or (int(valid.sum()) < 2 and track is None):
+        return tri
+    d = np.linalg.norm(tri.points[:, None] - tri.points[None], axis=2)
+    over = (d > REACH_M) & valid[:, None] & valid[None, :]
+    far = np.zeros(len(valid), dtype=bool)
+    if track is not None:
+        dp = np.linalg.norm(tri.points[:, None] - track.points[None], axis=2)
+        anchor = track.valid & ~valid
+        far = valid & ((dp > REACH_M + slack_m) & anchor[None, :]).any(axis=1)
+    if not over.any() and not far.any():
+        return tri
+    valid &= ~far
+    over &= valid[:, None] & valid[None, :]
+    while over.any():
+        count = over.sum(axis=1)
+        worst = np.flatnonzero(count == count.max())
+        k = int(worst[np.argmin(tri.confidence[worst])])
+        valid[k] = False
+        over[k, :] = over[:, k] = False
+    return _keep(tri, valid)
 
 
 def bones_plausible(tri: Triangulated) -> Triangulated:
@@ -421,6 +483,8 @@ class PeoplePipeline:
             tri = plausible(tri, cfg.max_body_radius_m)
             if cfg.bone_gate:
                 tri = bones_plausible(tri)
+            if cfg.reach_gate:
+                tri = reach_plausible(tri, pred)
             if int(tri.valid.sum()) < cfg.min_keypoints:
                 continue
             fused.append((g.track_id, tri, len(vs)))
@@ -462,7 +526,11 @@ class PeoplePipeline:
         that, "Infer Request is busy").
         """
         if self._pool is None or len(jobs) < 2:
-            return {name: self.estimators[0].estimate(images[name], roi) for name, roi in jobs}
+            # one pass with flip and a second estimator idle: its backend takes the mirror
+            mirror = (self.estimators[1].backend, self._pool) \
+                if self._pool is not None and self.config.flip else None
+            return {name: self.estimators[0].estimate(images[name], roi, mirror=mirror)
+                    for name, roi in jobs}
         n = min(len(self.estimators), len(jobs))
 
         def run_share(k: int) -> dict[str, Detections2D]:

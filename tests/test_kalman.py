@@ -1,5 +1,7 @@
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 from filterpy.kalman import KalmanFilter
@@ -100,9 +102,54 @@ def test_outlier_gated_then_restart_and_stale_keypoints_invalid() -> None:
     kf.update(np.full((1, 3), 2.0), R, ok)
     kf.predict(0.12)
     assert kf.update(np.full((1, 3), 2.0), R, ok)[0]  # third time: restarted on the data
-    np.testing.assert_allclose(kf.state().position, np.full((1, 3), 2.0))
+    np.testing.assert_allclose(kf.x[:, :3], np.full((1, 3), 2.0))
+    assert not kf.state().valid[0]  # a restart is reported once another update confirms it
+    kf.predict(0.13)
+    assert kf.update(np.full((1, 3), 2.0), R, ok)[0]
+    np.testing.assert_allclose(kf.state().position, np.full((1, 3), 2.0), atol=1e-6)
     kf.predict(0.5)
     assert not kf.state().valid[0]  # not updated for longer than max_age_s
+
+
+def test_back_after_a_gap_starts_afresh_instead_of_inventing_a_velocity() -> None:
+    """A keypoint unmeasured for longer than max_age_s has a grown covariance that passes
+    almost any measurement; fusing it would turn the jump into a velocity (metres per
+    second of drift). It restarts at rest and is reported only when confirmed."""
+    kf = KeypointKalman(1, KalmanParams(max_age_s=0.1))
+    R = np.eye(3)[None] * 1e-4
+    ok = np.ones(1, bool)
+    for i in range(10):
+        kf.predict(i / 60)
+        kf.update(np.zeros((1, 3)), R, ok)
+    kf.predict(0.5)  # 0.35 s without a measurement
+    jump = np.array([[0.6, 0.0, 0.0]])
+    assert kf.update(jump, R, ok)[0]
+    np.testing.assert_allclose(kf.x[0, 3:], 0.0)  # no velocity out of the jump
+    assert not kf.state().valid[0]
+    kf.predict(0.5 + 1 / 60)
+    kf.update(jump, R, ok)
+    s = kf.state()
+    assert s.valid[0] and np.linalg.norm(s.position[0] - jump[0]) < 0.01
+    assert np.linalg.norm(s.velocity[0]) < 0.5
+
+
+def test_a_contested_keypoint_is_hidden_until_the_data_agrees_again() -> None:
+    params = KalmanParams(restart_after=3, max_age_s=0.5)
+    R = np.eye(3)[None] * 1e-4
+    ok = np.ones(1, bool)
+    for hide in (True, False):
+        kf = KeypointKalman(1, replace(params, hide_contested=hide))
+        for i in range(10):
+            kf.predict(i / 60)
+            kf.update(np.zeros((1, 3)), R, ok)
+        kf.predict(10 / 60)
+        assert not kf.update(np.full((1, 3), 1.0), R, ok)[0]  # gated
+        assert bool(kf.state().valid[0]) == (not hide)
+        kf.predict(11 / 60)
+        assert kf.update(np.zeros((1, 3)), R, ok)[0]  # back in agreement: a fresh start
+        kf.predict(12 / 60)
+        kf.update(np.zeros((1, 3)), R, ok)
+        assert kf.state().valid[0]
 
 
 def test_bad_use_is_refused() -> None:

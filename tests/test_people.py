@@ -12,11 +12,12 @@ import pytest
 from hri.cli.main import main
 from hri.errors import InputDataError
 from hri.messages import KEYPOINT_NAMES
-from perception.association import Observation
+from perception.association import Observation, TrackPrediction
 from perception.calibration import CameraModel
 from perception.evaluate import RunOptions, make_estimators
 from perception.people import (
     BONES,
+    REACH_M,
     PeopleConfig,
     PeoplePipeline,
     PeopleResult,
@@ -24,6 +25,7 @@ from perception.people import (
     bones_plausible,
     fill_from_depth,
     look_at_point,
+    reach_plausible,
 )
 from perception.recording import TRC_TO_COCO18, RigFrame, open_recording
 from perception.triangulation import Triangulated
@@ -141,8 +143,12 @@ def test_truncated_or_corrupt_video_is_a_clear_error(tmp_path: Path,
     assert "cam04.mp4" in capsys.readouterr().err
 
 
+_BODY = np.random.default_rng(0).uniform([-0.2, -0.15, 0.0], [0.2, 0.15, 1.7], size=(18, 3))
+
+
 def _seen(centre: tuple[float, float], rng: np.random.Generator) -> Triangulated:
-    body = rng.uniform([-0.2, -0.15, 0.0], [0.2, 0.15, 1.7], size=(18, 3))
+    """A person's 18 keypoints around centre, 1 cm measurement noise (its covariance)."""
+    body = _BODY + rng.normal(0.0, 0.01, size=(18, 3))
     pts = body + np.array([centre[0], centre[1], 0.0])
     return Triangulated(points=pts, covariance=np.tile(np.eye(3) * 1e-4, (18, 1, 1)),
                         valid=np.ones(18, bool), inliers=np.ones((2, 18), bool),
@@ -272,3 +278,53 @@ def test_a_keypoint_from_someone_else_breaks_its_segments_and_goes() -> None:
     moved[r_elbow] += np.array([0.0, 0.0, 0.9])
     out = bones_plausible(replace(tri, points=moved))
     assert not out.valid[r_elbow] and out.valid[r_wrist]
+
+
+def test_the_reach_table_is_a_metric_of_the_limb_chains() -> None:
+    """Symmetric, zero on the diagonal, the triangle inequality holds, and each bone's own
+    upper bound is its reach (no shorter path through other limbs)."""
+    np.testing.assert_array_equal(REACH_M, REACH_M.T)
+    np.testing.assert_array_equal(np.diag(REACH_M), 0.0)
+    assert np.isfinite(REACH_M).all()
+    via = REACH_M[:, :, None] + REACH_M[None, :, :]  # i -> k -> j
+    assert np.all(REACH_M[:, None, :] <= via.transpose(0, 2, 1).min(axis=2)[:, None, :] + 1e-12)
+    for a, b, _, hi in BONES:
+        assert REACH_M[a, b] == pytest.approx(hi)
+
+
+def test_a_real_skeleton_is_within_reach_of_itself() -> None:
+    tri = _reference_skeleton()
+    out = reach_plausible(tri)
+    np.testing.assert_array_equal(out.valid, tri.valid)
+
+
+def test_a_lone_keypoint_out_of_reach_goes_even_without_its_neighbours() -> None:
+    """Two views' wrong elbows can agree epipolar-wise; with shoulder and wrist missing the
+    bone test cannot see it, the distance to the neck (or to the track's prediction) can."""
+    tri = _reference_skeleton()
+    k = {n: KEYPOINT_NAMES.index(n) for n in ("neck", "r_shoulder", "r_elbow", "r_wrist")}
+    valid = tri.valid.copy()
+    valid[[k["r_shoulder"], k["r_wrist"]]] = False
+    base = replace(tri, valid=valid)
+    if not base.valid[k["neck"]]:  # the reference may lack a neck: put it mid-shoulder
+        pts = base.points.copy()
+        pts[k["neck"]] = 0.5 * (tri.points[k["r_shoulder"]]
+                                + tri.points[KEYPOINT_NAMES.index("l_shoulder")])
+        valid = base.valid.copy()
+        valid[k["neck"]] = True
+        base = replace(base, points=pts, valid=valid)
+    assert bones_plausible(base).valid[k["r_elbow"]]
+    assert reach_plausible(base).valid[k["r_elbow"]]
+    moved = base.points.copy()
+    away = base.points[k["r_elbow"]] - base.points[k["neck"]]
+    moved[k["r_elbow"]] += 0.8 * away / np.linalg.norm(away)  # farther than any arm reaches
+    out = reach_plausible(replace(base, points=moved))
+    assert not out.valid[k["r_elbow"]]
+    assert out.valid.sum() == base.valid.sum() - 1
+    # the same elbow alone in this frame, but the track still predicts the neck
+    alone = np.zeros_like(base.valid)
+    alone[k["r_elbow"]] = True
+    only = replace(base, points=moved, valid=alone)
+    assert reach_plausible(only).valid[k["r_elbow"]]  # nothing to compare with
+    track = TrackPrediction(0, base.points, base.valid)
+    assert not reach_plausible(only, track).valid[k["r_elbow"]]

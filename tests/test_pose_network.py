@@ -258,3 +258,29 @@ def test_two_openvino_backends_run_side_by_side_from_their_first_call() -> None:
     for t in threads:
         t.join(timeout=120)
     assert done == [10, 10]
+
+
+def test_the_mirrored_pass_on_a_second_backend_gives_the_same_poses(
+        openvino_f32: OpenVinoBackend) -> None:
+    """With flip and an idle second estimator, the mirrored pass runs on its backend in
+    parallel: the result is the sequential flip's, and the mirror really ran there."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    class Counting:
+        def __init__(self, inner: OpenVinoBackend) -> None:
+            self.inner, self.calls = inner, 0
+
+        def infer(self, image: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+            self.calls += 1
+            return self.inner.infer(image)
+
+    image = load("cam02_f050")
+    sequential = PoseEstimator(openvino_f32, SIZE, flip=True).estimate(image)
+    helper = Counting(OpenVinoBackend("fp32", num_threads=2, precision="f32"))
+    with ThreadPoolExecutor(1) as pool:
+        parallel = PoseEstimator(openvino_f32, SIZE, flip=True).estimate(
+            image, mirror=(helper, pool))  # type: ignore[arg-type]
+    assert helper.calls == 1
+    assert len(parallel.poses) == len(sequential.poses) >= 1
+    for a, b in zip(parallel.poses, sequential.poses, strict=True):
+        np.testing.assert_allclose(a.keypoints_px, b.keypoints_px, atol=1e-3, equal_nan=True)

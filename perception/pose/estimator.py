@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
+from concurrent.futures import Executor
 from dataclasses import dataclass
 
 import cv2
@@ -100,8 +101,13 @@ class PoseEstimator:
 
     def estimate(self, image_bgr: np.ndarray,
                  roi: tuple[float, float, float, float] | None = None, *,
-                 stamp_s: float = 0.0, frame_id: int = 0, view: str = "") -> Detections2D:
-        """People in image (H, W, 3) uint8 BGR, optionally only inside roi (x0, y0, x1, y1) px."""
+                 stamp_s: float = 0.0, frame_id: int = 0, view: str = "",
+                 mirror: tuple[PoseBackend, Executor] | None = None) -> Detections2D:
+        """People in image (H, W, 3) uint8 BGR, optionally only inside roi (x0, y0, x1, y1) px.
+
+        mirror: with flip, run the mirrored pass on this other backend in that executor, at
+        the same time as this backend's pass (the caller guarantees nobody else uses it now).
+        """
         t0 = self._clock()
         image = check_image(image_bgr)
         height, width = image.shape[:2]
@@ -110,7 +116,7 @@ class PoseEstimator:
         scale, net_w, net_h = self.input_size.fit(crop.shape[1], crop.shape[0])
         net_input, scale_xy = letterbox(crop, scale, net_w, net_h)
         t1 = self._clock()
-        heatmaps, pafs = (flip_averaged(self.backend, net_input) if self.flip
+        heatmaps, pafs = (flip_averaged(self.backend, net_input, mirror) if self.flip
                           else self.backend.infer(net_input))
         t2 = self._clock()
         people = decode(heatmaps, pafs, self.params)
@@ -123,15 +129,23 @@ class PoseEstimator:
                             frame_id=frame_id, view=view)
 
 
-def flip_averaged(backend: PoseBackend, net_input: np.ndarray
+def flip_averaged(backend: PoseBackend, net_input: np.ndarray,
+                  mirror: tuple[PoseBackend, Executor] | None = None
                   ) -> tuple[np.ndarray, np.ndarray]:
     """Return maps (19, h, w), (38, h, w) averaged over the input and its horizontal mirror.
 
     Input column x ↔ W − 1 − x is output cell j ↔ w − 1 − j exactly, as W = 8w and a cell's
-    centre is input pixel 8j + 3.5 (see CELL_CENTRE_PX).
+    centre is input pixel 8j + 3.5 (see CELL_CENTRE_PX). mirror: (backend, executor) that runs
+    the mirrored pass concurrently (else this backend runs both, one after the other).
     """
-    heatmaps, pafs = backend.infer(net_input)
-    m_heat, m_paf = mirrored_maps(*backend.infer(np.ascontiguousarray(net_input[:, ::-1])))
+    flipped = np.ascontiguousarray(net_input[:, ::-1])
+    if mirror is None:
+        heatmaps, pafs = backend.infer(net_input)
+        m_heat, m_paf = mirrored_maps(*backend.infer(flipped))
+    else:
+        other = mirror[1].submit(mirror[0].infer, flipped)
+        heatmaps, pafs = backend.infer(net_input)
+        m_heat, m_paf = mirrored_maps(*other.result())
     return 0.5 * (heatmaps + m_heat), 0.5 * (pafs + m_paf)
 
 
