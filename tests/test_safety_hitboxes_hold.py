@@ -136,3 +136,21 @@ def test_each_keypoint_holds_with_the_largest_acceleration_of_its_regions() -> N
     lost[[R_WRIST, 10]] = False
     _, _, pos_only = hold.apply(_sk(STANDING, np.zeros((18, 3)), 0.18, lost))
     assert pos_only[R_WRIST] and not pos_only[10]
+
+
+def test_one_hold_serves_several_tracks_and_forgets_the_ones_gone() -> None:
+    hold = KeypointHold(velocity_bound=0.3, k_sigma=K)
+    valid = np.ones(18, bool)
+    a = _sk(STANDING, np.zeros((18, 3)), 0.0, valid)
+    hold.apply(a)
+    b = Skeleton3D(track_id=2, stamp_s=0.1, frame_index=3, keypoints=STANDING + 1.0,
+                   covariance=a.covariance, velocity=a.velocity, confidence=a.confidence,
+                   valid=valid)
+    hold.apply(b)
+    assert hold.tracks == (1, 2)
+    lost = valid.copy()
+    lost[R_WRIST] = False
+    filled, _, _ = hold.apply(_sk(STANDING, np.zeros((18, 3)), 0.1, lost))
+    np.testing.assert_allclose(filled.keypoints[R_WRIST], STANDING[R_WRIST])  # its own track
+    hold.apply(_sk(STANDING, np.zeros((18, 3)), 0.1 + hold.position_hold_s + 0.01, valid))
+    assert set(hold.tracks) == {1}

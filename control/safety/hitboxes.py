@@ -437,9 +437,10 @@ class KeypointHold:
     - within b' + speed_bound·τ of p' (a *position-only hold*, while τ ≤ position_hold_s:
       the hitbox is unmeasured, ISO speed, but not inflated by the whole bone path when the
       hold is tighter; `HitboxModel.from_skeleton` takes the smaller of the two bounds).
-    Feed every frame the controller receives, in stamp order (`apply`); a frame older than the
-    last one fed is refused. velocity_bound: s_v, the bound on a measured keypoint's velocity
-    error [m/s] (`HitboxModel.k_sigma · velocity_sigma`).
+    Feed every frame the controller receives, in stamp order (`apply`; one hold may serve all
+    tracks of a stream); a frame older than the last one fed is refused; tracks unseen for
+    longer than position_hold_s are forgotten. velocity_bound: s_v, the bound on a measured
+    keypoint's velocity error [m/s] (`HitboxModel.k_sigma · velocity_sigma`).
     """
 
     velocity_bound: float
@@ -466,6 +467,11 @@ class KeypointHold:
         if not self.k_sigma > 0.0:
             raise ConfigError(f"keypoint hold k_sigma must be > 0, got {self.k_sigma}")
 
+    @property
+    def tracks(self) -> tuple[int, ...]:
+        """Track ids the hold remembers."""
+        return tuple(self._seen)
+
     def apply(self, skeleton: Skeleton3D) -> tuple[Skeleton3D, FloatArray, BoolArray]:
         """Return the skeleton with held keypoints filled in, their extra speed σ, position-only.
 
@@ -490,6 +496,10 @@ class KeypointHold:
         stamp0, p0, v0, b0 = (x.copy() for x in prev)
         stamp0[valid], p0[valid], v0[valid], b0[valid] = t, kp[valid], vel[valid], bound[valid]
         self._seen[skeleton.track_id] = (stamp0, p0, v0, b0)
+        # Tracks unseen for longer than any hold are never used again: forget them (a
+        # long-running pipeline sees many track ids).
+        for track in [k for k, v in self._seen.items() if v[0].max() < t - self.position_hold_s]:
+            del self._seen[track]
         tau = t - stamp0
         acc = self._accel
         meas = ~valid & (tau <= self.measured_hold_s) & (
