@@ -9,9 +9,13 @@ a Mahalanobis gate drops outliers, and a keypoint that keeps failing the gate is
 Re-acquisition: a keypoint that was gated, or not measured for longer than max_age_s, starts
 afresh at its next measurement (position from the data, velocity unknown) instead of being
 fused — a fusion across a gap, with the covariance grown by then, would pass almost anything
-and turn the jump into a velocity that the prediction then follows. A keypoint that starts
-after the track's first update is reported only once `confirm_updates` updates in a row
-support it (one chance agreement of two views' wrong detections is not published).
+and turn the jump into a velocity that the prediction then follows. Optionally a keypoint that
+starts after the track's first update is reported only once `confirm_updates` updates support
+it, and a contested one (its measurement gated) is withheld (`hide_contested`). Both cut the
+error tails (worst joint p95 563 → 338 mm on the Balancing eval) but withhold keypoints (993 →
+912 of 1200 reported); the safety suite measured fewer task cycles with them (30 scenarios,
+hri/ssm-classic 1.26 against 1.32 without), since an unmeasured keypoint costs the controller
+more than a wrong one's bound, so they are off by default.
 """
 
 from __future__ import annotations
@@ -49,8 +53,8 @@ class KalmanParams:
     gate: float = CHI2_3DOF_999
     restart_after: int = 3
     max_age_s: float = 0.5
-    confirm_updates: int = 2
-    hide_contested: bool = True
+    confirm_updates: int = 1
+    hide_contested: bool = False
 
     def __post_init__(self) -> None:
         for name in ("accel_std", "init_vel_std", "gate", "max_age_s"):

@@ -89,7 +89,7 @@ def test_constant_velocity_is_tracked_and_predicted() -> None:
 
 
 def test_outlier_gated_then_restart_and_stale_keypoints_invalid() -> None:
-    kf = KeypointKalman(1, KalmanParams(restart_after=3, max_age_s=0.1))
+    kf = KeypointKalman(1, KalmanParams(restart_after=3, max_age_s=0.1, confirm_updates=2))
     R = np.eye(3)[None] * 1e-4
     ok = np.ones(1, bool)
     for i in range(10):
@@ -115,7 +115,7 @@ def test_back_after_a_gap_starts_afresh_instead_of_inventing_a_velocity() -> Non
     """A keypoint unmeasured for longer than max_age_s has a grown covariance that passes
     almost any measurement; fusing it would turn the jump into a velocity (metres per
     second of drift). It restarts at rest and is reported only when confirmed."""
-    kf = KeypointKalman(1, KalmanParams(max_age_s=0.1))
+    kf = KeypointKalman(1, KalmanParams(max_age_s=0.1, confirm_updates=2))
     R = np.eye(3)[None] * 1e-4
     ok = np.ones(1, bool)
     for i in range(10):
