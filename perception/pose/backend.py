@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from pathlib import Path
-from typing import ClassVar, Literal
+from typing import Any, ClassVar, Literal
 
 import numpy as np
 
@@ -151,25 +151,13 @@ class OpenVinoBackend(PoseBackend):
 
     def __init__(self, model: OnnxModel | Path = "fp32", num_threads: int = 1,
                  precision: Precision = "bf16") -> None:
-        import openvino as ov  # optional (the `perception` extra)
-
         path = _onnx_path(model)
         if num_threads < 1:
             raise InputDataError(f"num_threads is {num_threads}; must be >= 1")
-        if precision not in PRECISIONS:
-            raise InputDataError(f"unknown precision {precision!r}; accepted: "
-                                 f"{choices(PRECISIONS)}")
-        core = ov.Core()
-        compiled = core.compile_model(core.read_model(str(path)), "CPU", {
-            "INFERENCE_NUM_THREADS": num_threads,
-            "INFERENCE_PRECISION_HINT": precision,
-            "PERFORMANCE_HINT": "LATENCY",
-            "NUM_STREAMS": 1,
-            "ENABLE_CPU_PINNING": False,
-            # The plugin keeps compiled kernels per input shape; ROI crops give many shapes,
-            # and unbounded that grew to ~800 MB over 400 shapes (measured): bound it.
-            "CPU_RUNTIME_CACHE_CAPACITY": RUNTIME_CACHE_SHAPES,
-        })
+        # The plugin keeps compiled kernels per input shape; ROI crops give many shapes, and
+        # unbounded that grew to ~800 MB over 400 shapes (measured): bound it.
+        compiled = compile_cpu_model(path, num_threads, precision,
+                                     {"CPU_RUNTIME_CACHE_CAPACITY": RUNTIME_CACHE_SHAPES})
         self.precision_used = str(compiled.get_property("INFERENCE_PRECISION_HINT").to_string())
         self._outputs = (compiled.output("heatmaps"), compiled.output("pafs"))
         self._request = compiled.create_infer_request()
@@ -183,6 +171,31 @@ class OpenVinoBackend(PoseBackend):
         result = self._request.infer({0: image_nhwc})
         # copies: the request reuses its output buffers on the next call
         return (np.array(result[self._outputs[0]][0]), np.array(result[self._outputs[1]][0]))
+
+
+def compile_cpu_model(path: Path, threads: int, precision: Precision,
+                      extra: dict[str, Any] | None = None) -> Any:
+    """Compile a model file (ONNX, TFLite) for OpenVINO's CPU plugin, one stream, low latency.
+
+    threads: inference threads (≥ 1); precision: "bf16" or "f32" (bf16 falls back to f32 on
+    CPUs without it); threads are not pinned (the pipeline shares the cores); extra: more
+    plugin properties. Returns the compiled model.
+    """
+    import openvino as ov  # optional (the `perception` extra)
+
+    if threads < 1:
+        raise InputDataError(f"threads is {threads}; must be >= 1")
+    if precision not in PRECISIONS:
+        raise InputDataError(f"unknown precision {precision!r}; accepted: {choices(PRECISIONS)}")
+    core = ov.Core()
+    return core.compile_model(core.read_model(str(path)), "CPU", {
+        "INFERENCE_NUM_THREADS": threads,
+        "INFERENCE_PRECISION_HINT": precision,
+        "PERFORMANCE_HINT": "LATENCY",
+        "NUM_STREAMS": 1,
+        "ENABLE_CPU_PINNING": False,
+        **(extra or {}),
+    })
 
 
 def _onnx_path(model: OnnxModel | Path) -> Path:

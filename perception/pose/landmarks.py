@@ -31,7 +31,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hri.errors import InputDataError, choices
-from perception.pose.backend import PRECISIONS, WEIGHTS_DIR, Precision, check_image
+from perception.pose.backend import WEIGHTS_DIR, Precision, check_image, compile_cpu_model
 from perception.pose.skeleton import N_PARTS, CocoPart
 
 FloatArray = NDArray[np.float64]
@@ -132,25 +132,11 @@ class LandmarkModel:
     def __init__(self, path: Path | LandmarkVariant = "full", threads: int = 1,
                  precision: Precision = "bf16", *, min_presence: float = 0.5,
                  min_visibility: float = 0.5) -> None:
-        import openvino as ov  # optional (the `perception` extra)
-
         model_path = _model_path(path)
-        if threads < 1:
-            raise InputDataError(f"threads is {threads}; must be >= 1")
-        if precision not in PRECISIONS:
-            raise InputDataError(f"unknown precision {precision!r}; accepted: "
-                                 f"{choices(PRECISIONS)}")
         for name, value in (("min_presence", min_presence), ("min_visibility", min_visibility)):
             if not 0.0 <= value < 1.0:
                 raise InputDataError(f"{name} {value}; accepted: [0, 1)")
-        core = ov.Core()
-        compiled = core.compile_model(core.read_model(str(model_path)), "CPU", {
-            "INFERENCE_NUM_THREADS": threads,
-            "INFERENCE_PRECISION_HINT": precision,
-            "PERFORMANCE_HINT": "LATENCY",
-            "NUM_STREAMS": 1,
-            "ENABLE_CPU_PINNING": False,
-        })
+        compiled = compile_cpu_model(model_path, threads, precision)
         self.model_path = model_path
         self.min_presence = min_presence
         self.min_visibility = min_visibility
