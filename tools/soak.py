@@ -50,18 +50,9 @@ from typing import Any
 
 import numpy as np
 
+from hri.pipeline.memory import rss_mib
+
 WARMUP_WINDOWS = 2
-
-
-def rss_mib(pid: int) -> float:
-    """Resident set size of a process [MiB] (Linux); NaN when it is gone."""
-    try:
-        for line in Path(f"/proc/{pid}/status").read_text().splitlines():
-            if line.startswith("VmRSS:"):
-                return int(line.split()[1]) / 1024.0
-    except OSError:
-        pass
-    return math.nan
 
 
 def trend(t_min: np.ndarray, y: np.ndarray) -> dict[str, Any]:
@@ -243,7 +234,6 @@ def in_process(args: argparse.Namespace) -> int:
     """Step the perception node over the looped recording in this process; RSS per sample."""
     from hri.pipeline import live
     from hri.pipeline.memory import HeapTrimmer, limit_arenas, trim_heap
-    from hri.pipeline.memory import rss_mib as own_rss
 
     arenas = live.PERCEPTION_ARENAS if args.arenas is None else args.arenas
     trim_s = live.TRIM_S if args.trim_s is None else args.trim_s
@@ -276,7 +266,7 @@ def in_process(args: argparse.Namespace) -> int:
     report: dict[str, Any] = {
         "mode": "in-process", "frames": args.in_process, "arenas": arenas, "trim_s": trim_s,
         "detector": cfg.perception.detector, "every": cfg.perception.every,
-        "rss_start_mib": round(own_rss(), 2), "samples": []}
+        "rss_start_mib": round(rss_mib(), 2), "samples": []}
     if args.tracemalloc:
         tracemalloc.start(4)
     base: tracemalloc.Snapshot | None = None
@@ -290,10 +280,10 @@ def in_process(args: argparse.Namespace) -> int:
             trimmer.maybe_trim(time.monotonic())
         if i % args.sample_frames == 0 or i == args.in_process - 1:
             sample = {"frame": i, "t_s": round(time.monotonic() - t0, 1),
-                      "rss_mib": round(own_rss(), 2)}
+                      "rss_mib": round(rss_mib(), 2)}
             if args.sample_trimmed:
                 trim_heap()
-                sample["rss_trimmed_mib"] = round(own_rss(), 2)
+                sample["rss_trimmed_mib"] = round(rss_mib(), 2)
             if args.tracemalloc:
                 sample["traced_mib"] = round(tracemalloc.get_traced_memory()[0] / 2**20, 3)
                 if base is None and i >= 2 * args.sample_frames:
