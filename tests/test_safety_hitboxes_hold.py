@@ -154,3 +154,30 @@ def test_one_hold_serves_several_tracks_and_forgets_the_ones_gone() -> None:
     np.testing.assert_allclose(filled.keypoints[R_WRIST], STANDING[R_WRIST])  # its own track
     hold.apply(_sk(STANDING, np.zeros((18, 3)), 0.1 + hold.position_hold_s + 0.01, valid))
     assert set(hold.tracks) == {1}
+
+
+@pytest.mark.parametrize("hold", [True, False])
+def test_the_pipelines_safety_node_holds_lost_keypoints_as_the_suite_does(hold: bool) -> None:
+    """The live/replay safety node applies the same hold the safety suite measures with
+    (`[safety].keypoint_hold`, on by default); off, a lost forearm is unmeasured at once."""
+    from control.robots import get_robot
+    from hri.messages import SkeletonSet
+    from hri.pipeline.config import from_mapping
+    from hri.pipeline.nodes.safety import SafetyNode, safety_params
+
+    # velocity_sigma 0.3 m/s: the measured hold lasts while |v'| + k·0.3 + a·τ <= 2 m/s
+    cfg = from_mapping({"safety": {"keypoint_hold": hold, "velocity_sigma": 0.3}})
+    assert cfg.safety.keypoint_hold is hold
+    node = SafetyNode(cfg.safety, safety_params(cfg.safety, 0.01), get_robot("panda"))
+    vel = np.zeros((18, 3))
+    valid = np.ones(18, bool)
+    lost = valid.copy()
+    lost[[R_ELBOW, R_WRIST]] = False
+    for i, (t, v) in enumerate(((0.0, valid), (1 / 30, lost))):
+        sk = _sk(STANDING + [1.5, 0.0, 0.0], vel, t, v)
+        msg, _ = node.process(SkeletonSet(stamp_s=t, frame_index=i, skeletons=(sk,), seq=i))
+    assert msg.hitboxes[FOREARM].measured is hold
+    # an older set than the last one is taken without the hold, never refused
+    old = _sk(STANDING + [1.5, 0.0, 0.0], vel, 0.02, lost)
+    msg, _ = node.process(SkeletonSet(stamp_s=0.02, frame_index=9, skeletons=(old,), seq=9))
+    assert not msg.hitboxes[FOREARM].measured

@@ -187,6 +187,10 @@ class SafetyConfig:
     0.57 m/s, hence 0.6. Its tails are heavier than Gaussian (p99.7 2.6 m/s > 3·0.6): gross
     keypoint errors, for perception to remove. The skeleton message has no velocity covariance
     yet, so one number stands for every keypoint.
+
+    keypoint_hold: carry a keypoint the skeletons lose for a moment forward from its last
+    measurement under the human-motion bounds (`control.safety.hitboxes.KeypointHold`; the
+    safety suite measures with it), instead of an unmeasured hitbox at once.
     """
 
     rule: RuleName = "hri"
@@ -197,6 +201,7 @@ class SafetyConfig:
     map_every: int = 20
     map_voxel_m: float = 0.15
     velocity_sigma: float = 0.6
+    keypoint_hold: bool = True
 
 
 @dataclass(frozen=True)
@@ -362,7 +367,8 @@ def _safety(t: Mapping[str, Any]) -> SafetyConfig:
         sensing_z_d=_number(t, "sensing_z_d", w, d.sensing_z_d, low=0.0),
         map_every=_integer(t, "map_every", w, d.map_every, low=1),
         map_voxel_m=_number(t, "map_voxel_m", w, d.map_voxel_m, low=0.01, high=1.0),
-        velocity_sigma=_number(t, "velocity_sigma", w, d.velocity_sigma, low=0.0, high=10.0))
+        velocity_sigma=_number(t, "velocity_sigma", w, d.velocity_sigma, low=0.0, high=10.0),
+        keypoint_hold=_bool(t, "keypoint_hold", w, d.keypoint_hold))
 
 
 def _controller(t: Mapping[str, Any]) -> ControllerConfig:

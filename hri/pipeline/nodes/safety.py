@@ -16,8 +16,9 @@ import numpy as np
 from control.kinematics import reach
 from control.robot import Robot
 from control.safety.heatmap import build_safety_map
-from control.safety.hitboxes import HitboxArrays, HitboxModel
+from control.safety.hitboxes import HitboxArrays, HitboxModel, KeypointHold, keypoint_accels
 from control.safety.pairs import SafetyParams
+from control.safety.regions import load_regions
 from hri.messages import HitboxSet, SafetyMap, SkeletonSet, implied_speed_bound
 from hri.pipeline.config import SafetyConfig
 from hri.pipeline.nodes.lockstep import pull
@@ -67,6 +68,12 @@ class SafetyNode:
         self.robot = robot
         self.model = model if model is not None else HitboxModel(
             velocity_sigma=cfg.velocity_sigma)
+        # One hold for the stream (it keeps each track apart); the suite measures with it.
+        self.hold = KeypointHold(self.model.k_sigma * self.model.velocity_sigma,
+                                 self.model.k_sigma,
+                                 accel=keypoint_accels(load_regions().human_accels)) \
+            if cfg.keypoint_hold else None
+        self._hold_stamp = -math.inf
         self.grid = MapGrid.around(robot, cfg.map_voxel_m)
         self.processed = 0
         self.speed_bounds: collections.deque[float] = collections.deque(maxlen=history)
@@ -87,7 +94,7 @@ class SafetyNode:
 
     def process(self, skeletons: SkeletonSet) -> tuple[HitboxSet, SafetyMap | None]:
         """Hitboxes of one set, plus the heat-map when it is due; publishes both."""
-        hb = self.model.from_skeletons(skeletons.skeletons, skeletons.stamp_s)
+        hb = self._hitboxes(skeletons)
         msg = hb.to_message()
         if len(hb):
             bound = implied_speed_bound(hb.v0, hb.v1, hb.speed_sigma)[hb.measured]
@@ -107,6 +114,23 @@ class SafetyNode:
         if heat is not None and self._pub_map is not None:
             self._pub_map.publish(heat)
         return msg, heat
+
+    def _hitboxes(self, skeletons: SkeletonSet) -> HitboxArrays:
+        """Return the set's hitboxes, with the keypoints it lost held forward.
+
+        A set older than the last one (the transport refuses those already) is taken as it is,
+        without the hold.
+        """
+        if self.hold is None or skeletons.stamp_s < self._hold_stamp \
+                or any(s.stamp_s < self._hold_stamp for s in skeletons.skeletons):
+            return self.model.from_skeletons(skeletons.skeletons, skeletons.stamp_s)
+        parts = []
+        for sk in sorted(skeletons.skeletons, key=lambda s: s.stamp_s):
+            parts.append(self.model.from_skeleton(*self.hold.apply(sk)))
+            self._hold_stamp = max(self._hold_stamp, sk.stamp_s)
+        self._hold_stamp = max(self._hold_stamp, skeletons.stamp_s)
+        stamps = [s.stamp_s for s in skeletons.skeletons]
+        return HitboxArrays.concat(parts, min([skeletons.stamp_s, *stamps]))
 
     def heatmap(self, hb: HitboxArrays) -> SafetyMap:
         """Build the allowed speed over the arm's reach for these hitboxes."""
