@@ -2,6 +2,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from bodies import STANDING
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -19,14 +20,6 @@ from hri.errors import ConfigError
 from hri.messages import BodyRegion, Hitbox, HitboxSet, Skeleton3D
 from hri.transport.codec import decode, encode
 
-# A standing person (COCO-18, metres, z up), right arm forward.
-STANDING = np.array([
-    [0.00, 0.00, 1.65], [0.00, 0.00, 1.45], [0.00, -0.20, 1.45], [-0.25, -0.25, 1.35],
-    [-0.50, -0.25, 1.25], [0.00, 0.20, 1.45], [0.00, 0.25, 1.15], [0.00, 0.27, 0.90],
-    [0.00, -0.10, 0.95], [0.00, -0.10, 0.50], [0.00, -0.10, 0.08], [0.00, 0.10, 0.95],
-    [0.00, 0.10, 0.50], [0.00, 0.10, 0.08], [-0.05, -0.03, 1.68], [-0.05, 0.03, 1.68],
-    [0.03, -0.07, 1.65], [0.03, 0.07, 1.65],
-])
 # Body segments whose points must lie in a hitbox of the given region (skeleton lines).
 SEGMENTS = [(2, 3, BodyRegion.UPPER_ARM), (3, 4, BodyRegion.FOREARM), (8, 9, BodyRegion.THIGH),
             (9, 10, BodyRegion.LOWER_LEG), (14, 15, BodyRegion.EYES), (16, 17, BodyRegion.HEAD),

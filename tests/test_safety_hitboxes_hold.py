@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from bodies import STANDING
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -17,15 +18,6 @@ from control.safety.hitboxes import (
 from control.safety.regions import load_regions
 from hri.errors import ConfigError
 from hri.messages import Skeleton3D
-
-# A standing person (COCO-18, metres, z up), right arm forward (as in test_safety_hitboxes).
-STANDING = np.array([
-    [0.00, 0.00, 1.65], [0.00, 0.00, 1.45], [0.00, -0.20, 1.45], [-0.25, -0.25, 1.35],
-    [-0.50, -0.25, 1.25], [0.00, 0.20, 1.45], [0.00, 0.25, 1.15], [0.00, 0.27, 0.90],
-    [0.00, -0.10, 0.95], [0.00, -0.10, 0.50], [0.00, -0.10, 0.08], [0.00, 0.10, 0.95],
-    [0.00, 0.10, 0.50], [0.00, 0.10, 0.08], [-0.05, -0.03, 1.68], [-0.05, 0.03, 1.68],
-    [0.03, -0.07, 1.65], [0.03, 0.07, 1.65],
-])
 
 K = 3.0
 MODEL = HitboxModel(k_sigma=K, velocity_sigma=0.1)
