@@ -90,6 +90,9 @@ def _score(rec: Recording, pipe: PeoplePipeline, options: RunOptions, start: int
     errors: list[np.ndarray] = []  # (12,) per found frame, NaN for joints not valid
     deltas: list[np.ndarray] = []  # (12, 3) estimate − reference [m]
     stds: list[np.ndarray] = []  # (12,) reported position std (largest axis) [m], NaN if none
+    vdeltas: list[np.ndarray] = []  # (12, 3) velocity estimate − reference velocity [m/s]
+    vstds: list[np.ndarray] = []  # (12,) reported velocity std (largest axis) [m/s], NaN if none
+    ref_vel = reference_velocity(ref, rec.info.fps)
     subject_ids: list[int] = []
     wrong_person = 0
     frames = 0
@@ -129,9 +132,11 @@ def _score(rec: Recording, pipe: PeoplePipeline, options: RunOptions, start: int
         deltas.append(delta)
         # The pipeline's own uncertainty of each scored joint in this frame: sqrt of the
         # largest eigenvalue of its reported covariance (what the hitboxes inflate by).
-        cov = np.asarray(subj.covariance)[kp_idx]
-        eig = np.linalg.eigvalsh(0.5 * (cov + np.swapaxes(cov, 1, 2)))[:, -1]
-        stds.append(np.where(scored, np.sqrt(np.maximum(eig, 0.0)), np.nan))
+        stds.append(np.where(scored, _largest_std(subj.covariance, kp_idx), np.nan))
+        vref = ref_vel[row, ref_idx]
+        vscored = valid & np.all(np.isfinite(vref), axis=1)
+        vdeltas.append(np.where(vscored[:, None], subj.velocity[kp_idx] - vref, np.nan))
+        vstds.append(np.where(vscored, _largest_std(subj.velocity_covariance, kp_idx), np.nan))
         subject_ids.append(subj.track_id)
 
     all_err = np.array(errors).reshape(-1, len(EVAL_JOINTS)) * 1e3
@@ -179,6 +184,18 @@ def _score(rec: Recording, pipe: PeoplePipeline, options: RunOptions, start: int
             "std_mm": [[None if not np.isfinite(x) else round(float(x) * 1e3, 3)
                         for x in row] for row in stds],
         },
+        "velocity_error_mps": _velocity_summary(vdeltas),
+        # per scored frame and joint: Kalman velocity − reference velocity (central difference
+        # of the reference at the recording's rate) [m/s] in the world frame, and the
+        # pipeline's reported velocity std [m/s] (sqrt of the largest eigenvalue of
+        # Skeleton3D.velocity_covariance); null where not scored (same frames as above)
+        "velocity_error_vectors_mps": {
+            "joints": list(EVAL_JOINTS),
+            "frames": [[None if not np.isfinite(v).all() else [round(float(x), 4) for x in v]
+                        for v in frame_d] for frame_d in vdeltas],
+            "std_mps": [[None if not np.isfinite(x) else round(float(x), 4) for x in row]
+                        for row in vstds],
+        },
         "rate_hz": frames / total_s if total_s > 0 else None,
         "stages_ms": {s: float(np.median(v)) if v else 0.0 for s, v in stage_samples.items()},
         "counters": dict(pipe.counters),
@@ -187,6 +204,46 @@ def _score(rec: Recording, pipe: PeoplePipeline, options: RunOptions, start: int
                    "truncated_at": counters.truncated_at, "notes": list(counters.notes)},
         "config": config_json(options),
         "reference_frame_offset": REFERENCE_FRAME_OFFSET,
+    }
+
+
+def reference_velocity(ref: np.ndarray, fps: float) -> np.ndarray:
+    """Return reference velocities (F, J, 3) [m/s]: central differences at fps, NaN at the ends."""
+    if not fps > 0:
+        raise InputDataError(f"recording fps is {fps}; accepted: > 0")
+    vel = np.full_like(ref, np.nan, dtype=np.float64)
+    if len(ref) >= 3:
+        vel[1:-1] = (ref[2:] - ref[:-2]) * (fps / 2.0)
+    return vel
+
+
+def _largest_std(cov: np.ndarray | None, idx: list[int]) -> np.ndarray:
+    """Return the sqrt of the largest eigenvalue of each (3, 3) cov[idx] (NaN if cov is None)."""
+    if cov is None:
+        return np.full(len(idx), np.nan)
+    c = np.asarray(cov)[idx]
+    eig = np.linalg.eigvalsh(0.5 * (c + np.swapaxes(c, 1, 2)))[:, -1]
+    out: np.ndarray = np.sqrt(np.maximum(eig, 0.0))
+    return out
+
+
+def _velocity_summary(vdeltas: list[np.ndarray]) -> dict[str, Any]:
+    """Median / p90 of the velocity error norm, per-axis std, per joint median [m/s]."""
+    d = np.array(vdeltas).reshape(-1, len(EVAL_JOINTS), 3)
+    norms = np.linalg.norm(d, axis=2)
+    flat = norms[np.isfinite(norms)]
+    axes = d.reshape(-1, 3)
+    axes = axes[np.isfinite(axes).all(axis=1)]
+    if not flat.size:
+        return {"median": None, "p90": None, "p99": None, "axis_std": None, "per_joint": {},
+                "samples": 0}
+    return {
+        "median": float(np.median(flat)), "p90": float(np.percentile(flat, 90)),
+        "p99": float(np.percentile(flat, 99)),
+        "axis_std": float(np.sqrt(np.mean(axes ** 2))),
+        "per_joint": {j: (float(np.nanmedian(norms[:, i])) if np.isfinite(norms[:, i]).any()
+                          else None) for i, j in enumerate(EVAL_JOINTS)},
+        "samples": int(flat.size),
     }
 
 

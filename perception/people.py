@@ -695,7 +695,7 @@ class Tracks3D:
                 track_id=t.track_id, stamp_s=max(0.0, stamp_s), frame_index=frame_index,
                 keypoints=s.position, covariance=s.covariance, velocity=s.velocity,
                 confidence=np.clip(np.where(s.valid, t.confidence, 0.0), 0.0, 1.0),
-                valid=s.valid, seq=self._seq))
+                valid=s.valid, velocity_covariance=s.velocity_covariance, seq=self._seq))
         self._seq += 1
         return SkeletonSet(stamp_s=max(0.0, stamp_s), frame_index=frame_index,
                            skeletons=tuple(skeletons), seq=self._seq - 1)
