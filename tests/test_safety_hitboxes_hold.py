@@ -158,7 +158,8 @@ def test_the_pipelines_safety_node_holds_lost_keypoints_as_the_suite_does(hold: 
     from hri.pipeline.nodes.safety import SafetyNode, safety_params
 
     # velocity_sigma 0.3 m/s: the measured hold lasts while |v'| + k·0.3 + a·τ <= 2 m/s
-    cfg = from_mapping({"safety": {"keypoint_hold": hold, "velocity_sigma": 0.3}})
+    cfg = from_mapping({"safety": {"keypoint_hold": hold, "velocity_sigma": 0.3,
+                                   "uncertainty": "reported"}})
     assert cfg.safety.keypoint_hold is hold
     node = SafetyNode(cfg.safety, safety_params(cfg.safety, 0.01), get_robot("panda"))
     vel = np.zeros((18, 3))

@@ -148,7 +148,9 @@ def test_fused_hot_path_equals_reference(seed: int, n: int) -> None:
     hb = HitboxArrays(p0=p0, p1=p1, radius=rng.uniform(0.03, 0.2, n),
                       region=np.array([int(r) for r in regions], dtype=np.int64),
                       v0=rng.normal(0, 1, (n, 3)), v1=rng.normal(0, 1, (n, 3)),
-                      speed_sigma=rng.uniform(0, 0.3, n), measured=rng.random(n) < 0.7,
+                      # up to 2.5 m/s: measured bounds above the ISO speed, shown or not
+                      speed_sigma=rng.uniform(0, 1.0, n) ** 2 * 2.5,
+                      measured=rng.random(n) < 0.7,
                       track_id=np.zeros(n, dtype=np.int64), stamp_s=0.0)
     T_r = float(rng.uniform(0.01, 0.3))
     gap, normal = pair_geometry(SEG, ROBOT.radii, hb)
@@ -180,6 +182,24 @@ def test_hri_slows_for_an_approaching_person_more_than_for_one_leaving() -> None
     assert np.all(away.link_speed >= still.link_speed)
     assert np.all(still.link_speed >= towards.link_speed)
     assert np.any(away.link_speed > towards.link_speed)
+
+
+@pytest.mark.parametrize("region", [BodyRegion.TORSO, BodyRegion.HAND, BodyRegion.HEAD])
+def test_a_measurement_too_uncertain_to_show_a_fast_person_is_never_worse_than_none(
+        region: BodyRegion) -> None:
+    """n·v + k·σ above the ISO speed counts only when |v| − k·σ shows the person faster than
+    it; otherwise the ISO speed bounds it, as for the same person unmeasured."""
+    where = [[0.9, 0.0, 0.6]]
+    unmeasured = decide(HriRule(), scene(boxes(where, region=region, measured=False)), PARAMS)
+    for v, sigma in ((-1.0, 2.0), (-0.2, 2.5), (1.0, 1.5), (-2.2, 0.9)):
+        uncertain = decide(HriRule(), scene(boxes(where, region=region, v=[v, 0.0, 0.0],
+                                                  sigma=sigma)), PARAMS)
+        assert np.all(uncertain.link_speed >= unmeasured.link_speed - 1e-12), (v, sigma)
+    # shown faster than the ISO speed (3 m/s towards, k·σ 0.3): its measured bound holds
+    fast = decide(HriRule(), scene(boxes(where, region=region, v=[-3.0, 0.0, 0.0],
+                                         sigma=0.3)), PARAMS)
+    assert np.all(fast.link_speed <= unmeasured.link_speed + 1e-12)
+    assert np.any(fast.link_speed < unmeasured.link_speed)
 
 
 def test_min_of_rules_and_errors() -> None:

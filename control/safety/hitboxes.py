@@ -270,8 +270,10 @@ class HitboxModel:
     """How skeletons become hitboxes.
 
     dims: body sizes; k_sigma: how many standard deviations the radius and speed bounds
-    cover; velocity_sigma: standard deviation [m/s] of a keypoint's velocity estimate (the
-    skeleton message carries no velocity covariance: measured for the perception stage).
+    cover; velocity_sigma: standard deviation [m/s] of every keypoint's velocity estimate when
+    the skeleton carries no ``velocity_covariance``. With one, each keypoint's own std (sqrt of
+    the largest eigenvalue) is used and carried to the virtual points as their velocities are
+    formed (mid points: the larger; hand tips: (1 + e)·wrist + e·elbow).
     """
 
     dims: BodyDimensions = field(default_factory=BodyDimensions)
@@ -311,7 +313,7 @@ class HitboxModel:
         their hitboxes are unmeasured (ISO speed), like a missing keypoint's, but anchored on
         the keypoint itself where its bound is tighter than the bone-path one.
         """
-        p, v, sig, valid = _extended(skeleton, self.k_sigma)
+        p, v, sig, valid, vsig = _extended(skeleton, self.k_sigma, self.velocity_sigma)
         if not valid.any():
             return HitboxArrays.empty(skeleton.stamp_s)
         extra = np.zeros(N_EXTENDED)
@@ -338,7 +340,8 @@ class HitboxModel:
         return HitboxArrays(
             p0=p[aa], p1=p[ab], radius=radii + np.maximum(grow[ia], grow[ib]),
             region=regions.copy(), v0=v[aa], v1=v[ab],
-            speed_sigma=self.k_sigma * self.velocity_sigma + np.maximum(extra[aa], extra[ab]),
+            speed_sigma=self.k_sigma * np.maximum(vsig[aa], vsig[ab])
+            + np.maximum(extra[aa], extra[ab]),
             measured=speed_known[ia] & speed_known[ib],
             track_id=np.full(n, skeleton.track_id, dtype=np.int64), stamp_s=skeleton.stamp_s)
 
@@ -354,9 +357,12 @@ class HitboxModel:
         return self.from_skeletons(msg.skeletons, msg.stamp_s)
 
 
-def _extended(skeleton: Skeleton3D, k_sigma: float
-              ) -> tuple[FloatArray, FloatArray, FloatArray, BoolArray]:
-    """Keypoints, velocities, k·sigma radii and validity extended by the virtual points."""
+def _extended(skeleton: Skeleton3D, k_sigma: float, velocity_sigma: float
+              ) -> tuple[FloatArray, FloatArray, FloatArray, BoolArray, FloatArray]:
+    """Keypoints, velocities, k·sigma radii, validity, velocity stds, with the virtual points.
+
+    Without a velocity covariance every point's velocity std is velocity_sigma.
+    """
     kp = np.asarray(skeleton.keypoints)
     vel = np.asarray(skeleton.velocity)
     valid18 = np.asarray(skeleton.valid)
@@ -380,7 +386,17 @@ def _extended(skeleton: Skeleton3D, k_sigma: float
         v[out] = vel[wrist] + e * (vel[wrist] - vel[elbow])
         sig[out] = (1 + e) * sig18[wrist] + e * sig18[elbow]
         valid[out] = valid18[wrist] and valid18[elbow]
-    return p, v, sig, valid
+    vsig = np.full(N_EXTENDED, velocity_sigma)
+    if skeleton.velocity_covariance is not None:
+        vcov = np.asarray(skeleton.velocity_covariance)
+        veig = np.linalg.eigvalsh(0.5 * (vcov + np.swapaxes(vcov, 1, 2)))
+        vs18 = np.sqrt(np.maximum(veig[:, -1], 0.0))
+        vsig[:N_KEYPOINTS] = vs18
+        for out, a, b in ((MID_HIP, 8, 11), (MID_EAR, 16, 17)):
+            vsig[out] = max(vs18[a], vs18[b])
+        for out, wrist, elbow in ((R_HAND_TIP, 4, 3), (L_HAND_TIP, 7, 6)):
+            vsig[out] = (1 + e) * vs18[wrist] + e * vs18[elbow]
+    return p, v, sig, valid, vsig
 
 
 def _extend_held(extra18: FloatArray, pos18: BoolArray) -> tuple[FloatArray, BoolArray]:
@@ -440,7 +456,9 @@ class KeypointHold:
     Feed every frame the controller receives, in stamp order (`apply`; one hold may serve all
     tracks of a stream); a frame older than the last one fed is refused; tracks unseen for
     longer than position_hold_s are forgotten. velocity_bound: s_v, the bound on a measured
-    keypoint's velocity error [m/s] (`HitboxModel.k_sigma · velocity_sigma`).
+    keypoint's velocity error [m/s] (`HitboxModel.k_sigma · velocity_sigma`) for skeletons
+    without a ``velocity_covariance``; with one, each keypoint's s_v is k · its velocity std at
+    its last measurement (and the held keypoint keeps that velocity covariance).
     """
 
     velocity_bound: float
@@ -449,7 +467,7 @@ class KeypointHold:
     speed_bound: float = HOLD_SPEED_BOUND
     measured_hold_s: float = 0.2
     position_hold_s: float = 0.5
-    _seen: dict[int, tuple[FloatArray, FloatArray, FloatArray, FloatArray]] = field(
+    _seen: dict[int, tuple[FloatArray, FloatArray, FloatArray, FloatArray, FloatArray]] = field(
         default_factory=dict, repr=False)
     _stamp: float = field(default=-np.inf, repr=False)
     _accel: FloatArray = field(init=False, repr=False)
@@ -489,13 +507,20 @@ class KeypointHold:
         cov = np.asarray(skeleton.covariance, dtype=np.float64)
         eig = np.linalg.eigvalsh(0.5 * (cov + np.swapaxes(cov, 1, 2)))[:, -1]
         bound = self.k_sigma * np.sqrt(np.maximum(eig, 0.0))
+        vcov = skeleton.velocity_covariance
+        if vcov is None:
+            s_v = np.full(N_KEYPOINTS, self.velocity_bound)
+        else:
+            veig = np.linalg.eigvalsh(0.5 * (vcov + np.swapaxes(vcov, 1, 2)))[:, -1]
+            s_v = self.k_sigma * np.sqrt(np.maximum(veig, 0.0))
         prev = self._seen.get(skeleton.track_id)
         if prev is None:
             prev = (np.full(N_KEYPOINTS, -np.inf), np.zeros((N_KEYPOINTS, 3)),
-                    np.zeros((N_KEYPOINTS, 3)), np.zeros(N_KEYPOINTS))
-        stamp0, p0, v0, b0 = (x.copy() for x in prev)
+                    np.zeros((N_KEYPOINTS, 3)), np.zeros(N_KEYPOINTS), np.zeros(N_KEYPOINTS))
+        stamp0, p0, v0, b0, sv0 = (x.copy() for x in prev)
         stamp0[valid], p0[valid], v0[valid], b0[valid] = t, kp[valid], vel[valid], bound[valid]
-        self._seen[skeleton.track_id] = (stamp0, p0, v0, b0)
+        sv0[valid] = s_v[valid]
+        self._seen[skeleton.track_id] = (stamp0, p0, v0, b0, sv0)
         # Tracks unseen for longer than any hold are never used again: forget them (a
         # long-running pipeline sees many track ids).
         for track in [k for k, v in self._seen.items() if v[0].max() < t - self.position_hold_s]:
@@ -503,8 +528,7 @@ class KeypointHold:
         tau = t - stamp0
         acc = self._accel
         meas = ~valid & (tau <= self.measured_hold_s) & (
-            np.linalg.norm(v0, axis=1) + self.velocity_bound + acc * tau
-            <= UNMEASURED_SPEED_BOUND)
+            np.linalg.norm(v0, axis=1) + sv0 + acc * tau <= UNMEASURED_SPEED_BOUND)
         pos = ~valid & ~meas & (tau <= self.position_hold_s)
         extra = np.zeros(N_KEYPOINTS)
         if not (meas.any() or pos.any()):
@@ -513,7 +537,7 @@ class KeypointHold:
         kp, vel, bound = kp.copy(), vel.copy(), bound.copy()
         kp[meas] = p0[meas] + v0[meas] * tm
         vel[meas] = v0[meas]
-        bound[meas] = (b0[meas] + self.velocity_bound * tm[:, 0]
+        bound[meas] = (b0[meas] + sv0[meas] * tm[:, 0]
                        + 0.5 * acc[meas] * tm[:, 0] ** 2)
         extra[meas] = acc[meas] * tm[:, 0]
         kp[pos], vel[pos] = p0[pos], 0.0
@@ -521,6 +545,10 @@ class KeypointHold:
         held = meas | pos
         new_cov = cov.copy()
         new_cov[held] = np.eye(3)[None] * ((bound[held] / self.k_sigma) ** 2)[:, None, None]
+        new_vcov = None
+        if vcov is not None:
+            new_vcov = np.array(vcov, dtype=np.float64)
+            new_vcov[held] = np.eye(3)[None] * ((sv0[held] / self.k_sigma) ** 2)[:, None, None]
         filled = dataclasses.replace(skeleton, keypoints=kp, velocity=vel, covariance=new_cov,
-                                     valid=valid | held)
+                                     velocity_covariance=new_vcov, valid=valid | held)
         return filled, extra, pos

@@ -90,14 +90,36 @@ def pair_geometry(link_segments: FloatArray, link_radii: FloatArray, hb: HitboxA
     return gap, normal.reshape(n, h, 3)
 
 
+def closing_speed(v_meas: FloatArray, lower: FloatArray, measured: NDArray[np.bool_],
+                  iso: FloatArray) -> FloatArray:
+    """Return the closing-speed bound v_n of each pair (broadcast shapes).
+
+    v_meas: the measured bound n·v + k·sigma [m/s]; lower: the hitbox's fastest end speed
+    minus k·sigma, a lower bound on how fast it moves [m/s]; measured: False → the ISO
+    speed; iso: the ISO 13855 speed at the pair's gap [m/s].
+
+    The rules take a person no faster than the ISO 13855 speed wherever they cannot measure
+    it (an unmeasured hitbox; `ssm-classic` everywhere). A measurement refines that, it does
+    not undo it: a measured bound above the ISO speed counts only when the measurement shows
+    the person moving faster than it (lower > iso); otherwise the measurement is too uncertain
+    to tell, and the ISO speed — what the same person would get with the keypoint missing —
+    bounds it. So a measured hitbox is never treated worse than an unmeasured one.
+    """
+    out: FloatArray = np.where(measured, np.where(lower > iso, v_meas, np.minimum(v_meas, iso)),
+                               iso)
+    return out
+
+
 def closing_model(gap: FloatArray, normal: FloatArray, hb: HitboxArrays, params: SafetyParams,
                   T_r: float | None = None, a_s: FloatArray | float | None = None
                   ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, FloatArray]:
     """Per-pair inputs of `max_link_speed`: (v_n, v_cap, a_h, v_c, margin), each (P, H).
 
     Closing speed of hitbox j towards the point: max over its endpoints of n·v + k·sigma
-    (where n is undefined, the full endpoint speed); measured hitboxes use their region's
-    acceleration bound and the ISO 13855 speed as cap, unmeasured ones the ISO speed itself.
+    (where n is undefined, the full endpoint speed), but never above the ISO 13855 speed
+    unless the measurement shows the person faster than it (fastest end speed − k·sigma >
+    ISO: `closing_speed`); measured hitboxes use their region's acceleration bound and the
+    ISO 13855 speed as cap, unmeasured ones the ISO speed itself.
     Contact-allowed regions let the link arrive at `separation.contact_link_speed`: the
     region's contact speed minus the person's closing speed after accelerating over the
     reaction time T_r [s] and the link's braking stretch v_c/a_s (a_s: stopping deceleration
@@ -114,10 +136,11 @@ def closing_model(gap: FloatArray, normal: FloatArray, hb: HitboxArrays, params:
     n_v0 = np.where(has_n, np.einsum("phk,hk->ph", normal, hb.v0), s0[None, :])
     n_v1 = np.where(has_n, np.einsum("phk,hk->ph", normal, hb.v1), s1[None, :])
     iso = iso13855_speed(gap)
-    measured = hb.measured[None, :]
-    v_n = np.where(measured, np.maximum(n_v0, n_v1) + hb.speed_sigma[None, :], iso)
+    v_n = closing_speed(np.maximum(n_v0, n_v1) + hb.speed_sigma[None, :],
+                        (np.maximum(s0, s1) - hb.speed_sigma)[None, :], hb.measured[None, :],
+                        iso)
     v_cap = np.maximum(iso, v_n)
-    a_h = np.where(measured, regions.human_accels[reg][None, :], 0.0)
+    a_h = np.where(hb.measured[None, :], regions.human_accels[reg][None, :], 0.0)
     contact = regions.contact_speeds[reg][None, :]
     if T_r is None:
         v_c = np.maximum(0.0, contact - np.minimum(v_cap, np.maximum(v_n, 0.0)))
@@ -171,10 +194,11 @@ class PreparedHitboxes:
     with the links gives every dot product of the closest-point problem and of the closing
     speeds); p0_d2: (H,) p0·d2; ee: (H,) |d2|² (1 for a point); inv_ee: (H,) 1/ee; p0_v,
     d2_v: (2, H) p0·v and d2·v for the end velocities v0, v1; s01: (H,) fastest end speed;
-    radius, sigma, contact, margin: (H,); accel: (H,) a_h [m/s²] (0 where unmeasured: the
-    ISO speed is the cap then); measured: (H,) bool; for the three pieces of S_h
-    stacked (cap, zero, accel), (3, 1, H): beta (0, 0, a_h/2 — 0 where unmeasured), and
-    c2 = 1/(2a_s) + β/a_s², four_c2 = 4·c2, inv_2c2 = 1/(2·c2), two_beta_over_as = 2β/a_s.
+    lower: (H,) s01 − sigma (`closing_speed`); radius, sigma, contact, margin: (H,); accel:
+    (H,) a_h [m/s²] (0 where unmeasured: the ISO speed is the cap then); measured: (H,) bool;
+    for the three pieces of S_h stacked (cap, zero, accel), (3, 1, H): beta (0, 0, a_h/2 — 0
+    where unmeasured), and c2 = 1/(2a_s) + β/a_s², four_c2 = 4·c2, inv_2c2 = 1/(2·c2),
+    two_beta_over_as = 2β/a_s.
     n_links: when > 0, the arrays that meet per-pair arrays are stored broadcast to n_links
     rows ((n, H), (n, H, 3), (3, n, H)): same-shape numpy operations cost about half as much
     as broadcasting ones at this size; 0: stored per hitbox only (any link count).
@@ -191,6 +215,7 @@ class PreparedHitboxes:
     p0_v: FloatArray
     d2_v: FloatArray
     s01: FloatArray
+    lower: FloatArray
     radius: FloatArray
     sigma: FloatArray
     measured: NDArray[np.bool_]
@@ -219,6 +244,7 @@ def prepare(hb: HitboxArrays, params: SafetyParams, n_links: int = 0) -> Prepare
     ee = np.einsum("hk,hk->h", d2, d2)
     ee_safe = np.where(ee > 1e-18, ee, 1.0)
     measured = np.asarray(hb.measured, dtype=bool)
+    s01 = np.maximum(np.linalg.norm(hb.v0, axis=1), np.linalg.norm(hb.v1, axis=1))
     beta = np.zeros((3, 1, len(hb)))
     beta[2, 0] = np.where(measured, 0.5 * regions.human_accels[reg], 0.0)
     c2 = beta / (a_s * a_s) + 0.5 / a_s
@@ -236,7 +262,7 @@ def prepare(hb: HitboxArrays, params: SafetyParams, n_links: int = 0) -> Prepare
         inv_ee=wide(1.0 / ee_safe),
         p0_v=wide(np.stack([np.einsum("hk,hk->h", hb.p0, v) for v in (hb.v0, hb.v1)])),
         d2_v=wide(np.stack([np.einsum("hk,hk->h", d2, v) for v in (hb.v0, hb.v1)])),
-        s01=wide(np.maximum(np.linalg.norm(hb.v0, axis=1), np.linalg.norm(hb.v1, axis=1))),
+        s01=wide(s01), lower=wide(s01 - hb.speed_sigma),
         radius=np.asarray(hb.radius, dtype=np.float64), sigma=wide(hb.speed_sigma),
         measured=wide(measured), contact=wide(regions.contact_speeds[reg]),
         margin=wide(params.margin + regions.clearances[reg]), accel=wide(2.0 * beta[2, 0]),
@@ -315,7 +341,10 @@ def fast_link_limits(link_segments: FloatArray, link_radii: FloatArray, prep: Pr
     v_meas = np.where(has_n, nv / np.maximum(dist, _NORMAL_MIN), prep.s01) + prep.sigma
     gap = dist - (link_radii[:, None] + prep.radius)
     iso = np.where(gap <= _ISO_NEAR_DISTANCE, _ISO_NEAR_SPEED, _ISO_FAR_SPEED)
-    v_n = np.where(prep.measured, v_meas, iso)
+    # `closing_speed`: a measured bound above the ISO speed only where the person is shown
+    # faster than it (fastest end speed − k·sigma > ISO)
+    v_n = np.where(prep.measured & (prep.lower > iso), v_meas,
+                   np.where(prep.measured, np.minimum(v_meas, iso), iso))
     v_cap = np.maximum(iso, v_n)
     # The person may accelerate for T_r and the braking stretch: `contact_link_speed`.
     v_c = np.maximum(np.maximum(prep.contact - v_cap,

@@ -38,6 +38,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--keypoint-hold", action=argparse.BooleanOptionalAction, default=True,
                         help="carry keypoints the pipeline lost forward from their last "
                              "measurement (hitboxes.KeypointHold)")
+    parser.add_argument("--velocity-model", choices=("profile", "parametric"), default="profile",
+                        help="keypoint velocity errors: measured (the profile's, when it has "
+                             "them) or the parametric Gaussian (--velocity-sigma-mps)")
+    parser.add_argument("--velocity-sigma-mps", type=float, default=0.05,
+                        help="parametric velocity error s.d. per axis (bound 2x)")
     parser.add_argument("--latency-ms", type=float, default=60.0, help="perception latency")
     parser.add_argument("--jitter-ms", type=float, default=10.0, help="latency s.d.")
     parser.add_argument("--noise-mm", type=float, default=20.0,
@@ -73,7 +78,10 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
                                   dropout_rate_hz=args.dropout_rate,
                                   dropout_s=args.dropout_ms / 1e3,
                                   profile=_profile(args.perception_profile),
-                                  keypoint_hold=args.keypoint_hold)
+                                  keypoint_hold=args.keypoint_hold,
+                                  velocity_model=args.velocity_model,
+                                  velocity_sigma=args.velocity_sigma_mps,
+                                  velocity_bound=2.0 * args.velocity_sigma_mps)
     config = RunConfig(perception=perception)
     specs = make_specs(args.suite, args.scenarios, args.seed, args.duration)
     started = time.perf_counter()

@@ -19,7 +19,13 @@ whole runs of the real pipeline's error vectors per person, its missed joints, l
 latency through its p50/p99; each keypoint reports as k·σ the bound of the measured frame its
 error comes from (`PerceptionProfile.bounds`: one number per keypoint in ``coverage`` mode, the
 frame's calibrated pipeline std in the per-frame modes).
-The velocity error keeps the parametric model (the eval measures positions only).
+Keypoint velocity errors come from the profile too when it has them (`PerceptionProfile.
+has_velocity`: the eval's Kalman velocity − reference velocity of the same measured frame as
+the position error, reported as that frame's calibrated velocity bound, carried in the
+skeleton's ``velocity_covariance`` as (bound / k)² — what `UncertaintyCalibration.apply` gives
+the pipeline's safety node); ``velocity_model="parametric"`` keeps the Gaussian velocity error
+(σ velocity_sigma, truncated at velocity_bound) for comparison. The parametric draws are made
+either way, so the other random streams stay the same.
 
 The hitboxes of each delivered frame carry a keypoint the pipeline lost forward from its last
 delivered measurement (`hitboxes.KeypointHold`, on unless `keypoint_hold` is False).
@@ -28,6 +34,7 @@ delivered measurement (`hitboxes.KeypointHold`, on unless `keypoint_hold` is Fal
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 from numpy.typing import NDArray
@@ -44,6 +51,8 @@ from hri.errors import ConfigError
 from hri.messages import N_KEYPOINTS, Skeleton3D
 
 FloatArray = NDArray[np.float64]
+VelocityModel = Literal["profile", "parametric"]
+VELOCITY_MODELS: tuple[VelocityModel, ...] = ("profile", "parametric")
 
 
 @dataclass(frozen=True)
@@ -65,6 +74,7 @@ class PerceptionParams:
     dropout_s: float = 0.2
     profile: PerceptionProfile | None = None
     keypoint_hold: bool = True
+    velocity_model: VelocityModel = "profile"
 
     def __post_init__(self) -> None:
         for name in ("rate_hz", "latency_max_s", "noise_bound_sigmas"):
@@ -78,6 +88,9 @@ class PerceptionParams:
             if not 0.0 <= getattr(self, name) < 1.0:
                 raise ConfigError(f"perception {name} must lie in [0, 1), got "
                                   f"{getattr(self, name)}")
+        if self.velocity_model not in VELOCITY_MODELS:
+            raise ConfigError(f"velocity_model {self.velocity_model!r}; accepted: "
+                              f"{', '.join(VELOCITY_MODELS)}")
         if not self.latency_min_s <= self.latency_max_s:
             raise ConfigError(f"latency_min_s {self.latency_min_s} exceeds latency_max_s "
                               f"{self.latency_max_s}")
@@ -85,16 +98,25 @@ class PerceptionParams:
     def summary(self) -> dict[str, object]:
         """JSON-ready description of the model in use (the suite's result file)."""
         if self.profile is not None:
-            return self.profile.summary() | {"velocity_sigma_mps": self.velocity_sigma,
-                                             "velocity_bound_mps": self.velocity_bound,
-                                             "k_sigma": self.noise_bound_sigmas,
-                                             "keypoint_hold": self.keypoint_hold}
+            if self.measured_velocity:
+                vel: dict[str, object] = {"velocity": "measured (profile)"}
+            else:
+                vel = {"velocity": "parametric", "velocity_sigma_mps": self.velocity_sigma,
+                       "velocity_bound_mps": self.velocity_bound}
+            return self.profile.summary() | vel | {"k_sigma": self.noise_bound_sigmas,
+                                                   "keypoint_hold": self.keypoint_hold}
         return {"mode": "parametric", "keypoint_hold": self.keypoint_hold,
                 "latency_s": self.latency_s,
                 "latency_jitter_s": self.latency_jitter_s,
                 "keypoint_sigma_m": self.keypoint_sigma, "miss_prob": self.miss_prob,
                 "keypoint_miss_prob": self.keypoint_miss_prob,
                 "dropout_rate_hz": self.dropout_rate_hz, "dropout_s": self.dropout_s}
+
+    @property
+    def measured_velocity(self) -> bool:
+        """Whether velocity errors and bounds come from the profile's measurements."""
+        return (self.velocity_model == "profile" and self.profile is not None
+                and self.profile.has_velocity)
 
     def hitbox_model(self) -> HitboxModel:
         """Return the hitbox model matched to this noise.
@@ -149,6 +171,10 @@ def observe(people: list[PersonMotion], params: PerceptionParams, rng: np.random
         replay = [sample_frames(prof, rng, n_frames, params.rate_hz) for _ in people]
         errors = [prof.errors[idx] for idx in replay]
         sigmas = [prof.bounds(idx) / params.noise_bound_sigmas for idx in replay]
+        if params.measured_velocity:
+            assert prof.velocity_errors is not None  # measured_velocity checks it
+            v_errors = [prof.velocity_errors[idx] for idx in replay]
+            v_sigmas = [prof.velocity_bounds(idx) / params.noise_bound_sigmas for idx in replay]
     missed_frames = rng.random(n_frames) < miss_prob
     # The hold sees exactly the frames the controller receives, in stamp order (the loop's).
     accels = keypoint_accels(load_regions().human_accels) if params.keypoint_hold else None
@@ -174,12 +200,21 @@ def observe(people: list[PersonMotion], params: PerceptionParams, rng: np.random
                 kp = person.keypoints[i] + np.where(valid[:, None], e, 0.0)
                 sig = sigmas[p][f]
                 cov = np.eye(3)[None] * (sig * sig)[:, None, None]
-            vel = person.velocity[i] + _bounded_noise(
-                rng, (N_KEYPOINTS, 3), params.velocity_sigma, params.velocity_bound)
+            noise_v = _bounded_noise(rng, (N_KEYPOINTS, 3), params.velocity_sigma,
+                                     params.velocity_bound)
+            vcov = None
+            if params.measured_velocity:
+                ev = v_errors[p][f]
+                vel = person.velocity[i] + np.where(np.isfinite(ev), ev, 0.0)
+                vs = v_sigmas[p][f]
+                vcov = np.eye(3)[None] * (vs * vs)[:, None, None]
+            else:
+                vel = person.velocity[i] + noise_v
             kp = np.where(valid[:, None], kp, 0.0)
             skeletons.append(Skeleton3D(track_id=person.track_id, stamp_s=stamp, frame_index=f,
                                         keypoints=kp, covariance=cov.copy(), velocity=vel,
-                                        confidence=valid.astype(np.float64), valid=valid))
+                                        confidence=valid.astype(np.float64), valid=valid,
+                                        velocity_covariance=vcov))
         if missed_frames[f] or in_drop:
             continue
         if holds:

@@ -28,6 +28,15 @@ Rules (stated, since the measurement does not give them):
   mislabelled limb the filter trusts); the factor calibrates its covariance (the pipeline's
   normalised innovation squared is several times its expected value). The unmapped keypoints
   take the std of the joints their error comes from (the larger of the two shoulders');
+- keypoint VELOCITY errors (the eval's ``velocity_error_vectors_mps``: Kalman velocity −
+  the reference's central-difference velocity, same frames as the position errors) are kept
+  per frame with the pipeline's reported velocity std (``std_mps``) and calibrated the same
+  way (``velocity`` section): the suite adds the same frame's velocity error to the true
+  velocity and reports its calibrated bound. Where a position is measured but its velocity
+  error is not (the reference has no central difference at the recording's first and last
+  frame), the nearest frame's velocity error and std of that keypoint stand in (the same
+  keypoint, at most a few frames away). A profile without the section (older evals) leaves
+  the velocity error to the parametric model;
 - latency is log-normal through the measured p50 and p99 of the perception stage (perception +
   safety stages of the e2e bench), clipped to [latency_min_s, latency_max_s]; frames that
   never reached the arm in the bench are the missed-frame probability; dropouts are not in
@@ -47,6 +56,7 @@ from typing import Any, Literal
 import numpy as np
 from numpy.typing import NDArray
 
+from control.safety.calibration import UncertaintyCalibration, calibrated_bounds
 from hri.errors import InputDataError
 from hri.messages import KEYPOINT_NAMES, N_KEYPOINTS
 
@@ -209,6 +219,7 @@ def build_profile(eval_result: Mapping[str, Any], e2e_result: Mapping[str, Any] 
                    if np.isfinite(norm[:, k]).any() else None for k in range(N_KEYPOINTS)]
         mean_bound = [float(np.mean(per_frame[np.isfinite(norm[:, k]), k]))
                       if np.isfinite(norm[:, k]).any() else None for k in range(N_KEYPOINTS)]
+    velocity = _velocity_section(eval_result, norm, uncertainty, coverage)
     frames_total = int(eval_result.get("frames", err.shape[0]))
     latency: dict[str, Any]
     if e2e_result is not None:
@@ -278,6 +289,78 @@ def build_profile(eval_result: Mapping[str, Any], e2e_result: Mapping[str, Any] 
         # missing (the per-frame modes' input)
         "std_frames_mm": [[None if not np.isfinite(x) else round(float(x) * 1e3, 1)
                            for x in row] for row in std],
+    } | ({"velocity": velocity} if velocity is not None else {})
+
+
+def _fill_nearest(values: FloatArray, need: NDArray[np.bool_]) -> FloatArray:
+    """Fill rows (F, 18, ...) not finite where `need` (F, 18) from the nearest finite frame."""
+    out = values.copy()
+    finite: NDArray[np.bool_] = np.asarray(
+        np.isfinite(values.reshape(values.shape[0], values.shape[1], -1)).all(axis=2), bool)
+    for k in range(values.shape[1]):
+        have = np.flatnonzero(finite[:, k])
+        if have.size == 0:
+            continue
+        for f in np.flatnonzero(need[:, k] & ~finite[:, k]):
+            out[f, k] = values[have[np.argmin(np.abs(have - f))], k]
+    return out
+
+
+def _velocity_section(eval_result: Mapping[str, Any], pos_norm: FloatArray,
+                      uncertainty: UncertaintyMode, coverage: float) -> dict[str, Any] | None:
+    """Return the profile's ``velocity`` section, or None when the eval has no velocities."""
+    ve = eval_result.get("velocity_error_vectors_mps")
+    if ve is None:
+        return None
+    if not isinstance(ve, Mapping) or not {"joints", "frames", "std_mps"} <= set(ve):
+        raise InputDataError("the eval JSON's velocity_error_vectors_mps needs joints, frames "
+                             "and std_mps (re-run `hri eval perception`)")
+    verr = map_to_coco18(list(ve["frames"]), list(ve["joints"]))
+    if verr.shape[0] != pos_norm.shape[0] or len(ve["std_mps"]) != verr.shape[0]:
+        raise InputDataError(f"velocity_error_vectors_mps has {verr.shape[0]} frames and "
+                             f"{len(ve['std_mps'])} std rows, the position errors "
+                             f"{pos_norm.shape[0]}: expected one per scored frame")
+    vstd = map_std_to_coco18(list(ve["std_mps"]), list(ve["joints"]))
+    measured = np.isfinite(pos_norm)
+    verr = _fill_nearest(verr, measured)
+    vstd = _fill_nearest(vstd[:, :, None], measured)[:, :, 0]
+    # a velocity error where the position is missing is never used: keep the two aligned
+    verr = np.where(measured[:, :, None], verr, np.nan)
+    vstd = np.where(measured, vstd, np.nan)
+    vnorm = np.linalg.norm(verr, axis=2)
+    bound = np.array([float(np.nanquantile(vnorm[:, k], coverage))
+                      if np.isfinite(vnorm[:, k]).any() else 0.0 for k in range(N_KEYPOINTS)])
+    fits = [calibrate(vnorm[:, k], vstd[:, k], uncertainty, coverage)
+            for k in range(N_KEYPOINTS)]
+    floor = np.array([f for f, _ in fits])
+    factor = np.array([c for _, c in fits])
+    per_frame = calibrated_bounds(vstd, floor, factor, bound)
+    with np.errstate(invalid="ignore"):
+        covered = [float(np.mean(vnorm[np.isfinite(vnorm[:, k]), k]
+                                 <= per_frame[np.isfinite(vnorm[:, k]), k] + 1e-12))
+                   if np.isfinite(vnorm[:, k]).any() else None for k in range(N_KEYPOINTS)]
+        mean_bound = [float(np.mean(per_frame[np.isfinite(vnorm[:, k]), k]))
+                      if np.isfinite(vnorm[:, k]).any() else None for k in range(N_KEYPOINTS)]
+    return {
+        "bound_mps": [round(float(b), 4) for b in bound],
+        "uncertainty": {
+            "mode": uncertainty, "coverage": coverage,
+            "floor_mps": [round(float(x), 4) for x in floor],
+            "std_factor": [round(float(x), 3) for x in factor],
+            "covered_fraction": [None if c is None else round(c, 3) for c in covered],
+            "mean_bound_mps": [None if b is None else round(b, 4) for b in mean_bound],
+            "source": "hri eval perception velocity_error_vectors_mps.std_mps: sqrt of the "
+                      "largest eigenvalue of the subject's reported velocity covariance"},
+        "error_mps_median": float(np.nanmedian(vnorm)),
+        "error_mps_p90": float(np.nanquantile(vnorm, 0.9)),
+        "error_mps_p99": float(np.nanquantile(vnorm, 0.99)),
+        # (F, 18, 3) [m/s], 0.001 m/s, null where the keypoint (position) is missing
+        "error_frames_mps": [[None if not np.isfinite(v).all() else [round(float(x), 3)
+                                                                      for x in v]
+                              for v in fr] for fr in verr],
+        # (F, 18) [m/s] the pipeline's reported velocity std, null where missing
+        "std_frames_mps": [[None if not np.isfinite(x) else round(float(x), 4) for x in row]
+                           for row in vstd],
     }
 
 
@@ -290,7 +373,9 @@ class PerceptionProfile:
     std_factor (18,), std (F, 18) [m]: the reported k·σ is floor + factor · std of the frame
     (`bounds`); source_rate_hz: the samples' rate; run_s: length of a drawn run [s];
     latency_*: log-normal median [s], log s.d., clip [s]; miss_prob; dropout rate [1/s] and
-    length [s]; path: where it was read.
+    length [s]; path: where it was read. velocity_errors (F, 18, 3) [m/s], velocity_bound_mps,
+    velocity_floor_mps, velocity_factor (18,), velocity_std (F, 18) [m/s]: the same for the
+    keypoint velocities (None: the profile has no velocity section).
     """
 
     digest: str
@@ -311,19 +396,58 @@ class PerceptionProfile:
     floor_m: FloatArray | None = field(compare=False, default=None, repr=False)
     std_factor: FloatArray | None = field(compare=False, default=None, repr=False)
     std: FloatArray | None = field(compare=False, default=None, repr=False)
+    velocity_errors: FloatArray | None = field(compare=False, default=None, repr=False)
+    velocity_bound_mps: FloatArray | None = field(compare=False, default=None, repr=False)
+    velocity_floor_mps: FloatArray | None = field(compare=False, default=None, repr=False)
+    velocity_factor: FloatArray | None = field(compare=False, default=None, repr=False)
+    velocity_std: FloatArray | None = field(compare=False, default=None, repr=False)
+
+    @property
+    def has_velocity(self) -> bool:
+        """Whether the profile carries measured velocity errors (else: parametric)."""
+        return self.velocity_errors is not None
+
+    def calibration(self, k_sigma: float) -> UncertaintyCalibration:
+        """Return the calibration the pipeline's safety node applies to match this profile.
+
+        Without a velocity section the velocity bound is k_sigma · 0 (the caller's velocity
+        model then stands: `HitboxModel.velocity_sigma`) — use only with `has_velocity`.
+        """
+        zero = np.zeros(N_KEYPOINTS)
+        per_frame = (self.uncertainty_mode != "coverage" and self.std is not None
+                     and self.floor_m is not None and self.std_factor is not None)
+        v_per_frame = (self.uncertainty_mode != "coverage" and self.velocity_std is not None
+                       and self.velocity_floor_mps is not None
+                       and self.velocity_factor is not None)
+        v_bound = self.velocity_bound_mps if self.velocity_bound_mps is not None else zero
+        return UncertaintyCalibration(
+            k_sigma=k_sigma,
+            position_floor_m=self.floor_m if per_frame and self.floor_m is not None
+            else self.bound_m,
+            position_factor=self.std_factor if per_frame and self.std_factor is not None
+            else zero,
+            position_fallback_m=self.bound_m,
+            velocity_floor_mps=self.velocity_floor_mps if v_per_frame
+            and self.velocity_floor_mps is not None else v_bound,
+            velocity_factor=self.velocity_factor if v_per_frame
+            and self.velocity_factor is not None else zero,
+            velocity_fallback_mps=v_bound,
+            source=f"perception profile {self.path or '<data>'} ({self.uncertainty_mode}, "
+                   f"sha256 {self.digest[:12]})")
 
     def bounds(self, frames: IntArray) -> FloatArray:
         """Return the reported k·σ [m] (n, 18) of the measured frames `frames` (n,)."""
         idx = np.asarray(frames, dtype=np.int64)
-        if (self.uncertainty_mode == "coverage" or self.std is None or self.floor_m is None
-                or self.std_factor is None):
-            out: FloatArray = np.broadcast_to(self.bound_m, (idx.shape[0], N_KEYPOINTS)).copy()
-            return out
-        s = self.std[idx]
-        b = self.floor_m[None, :] + self.std_factor[None, :] * np.where(np.isfinite(s), s, 0.0)
-        out = np.where(np.isfinite(s) | (self.std_factor[None, :] == 0.0), b,
-                       self.bound_m[None, :])
-        return out
+        std = (self.std[idx] if self.std is not None
+               else np.full((idx.shape[0], N_KEYPOINTS), np.nan))
+        return self.calibration(1.0).position_bounds(std)
+
+    def velocity_bounds(self, frames: IntArray) -> FloatArray:
+        """Return the reported velocity k·σ [m/s] (n, 18) of the measured frames (n,)."""
+        idx = np.asarray(frames, dtype=np.int64)
+        std = (self.velocity_std[idx] if self.velocity_std is not None
+               else np.full((idx.shape[0], N_KEYPOINTS), np.nan))
+        return self.calibration(1.0).velocity_bounds(std)
 
     def summary(self) -> dict[str, Any]:
         """JSON-ready description (for the suite's result file)."""
@@ -334,7 +458,8 @@ class PerceptionProfile:
                 "latency_log_sigma": self.latency_log_sigma,
                 "latency_clip_s": [self.latency_min_s, self.latency_max_s],
                 "miss_prob": self.miss_prob, "dropout_rate_hz": self.dropout_rate_hz,
-                "dropout_s": self.dropout_s, "provenance": dict(self.provenance)}
+                "dropout_s": self.dropout_s, "provenance": dict(self.provenance),
+                "velocity": "measured" if self.has_velocity else "parametric"}
 
 
 def profile_from_json(data: Mapping[str, Any], path: str = "", digest: str = ""
@@ -360,6 +485,7 @@ def profile_from_json(data: Mapping[str, Any], path: str = "", digest: str = ""
                             for row in data["std_frames_mm"]], dtype=np.float64) * 1e-3
             floor = np.asarray(unc["floor_m"], dtype=np.float64)
             factor = np.asarray(unc["std_factor"], dtype=np.float64)
+        vel = _velocity_from_json(data.get("velocity"), mode, err.shape[:2])
         prof = PerceptionProfile(
             digest=digest or hashlib.sha256(json.dumps(data, sort_keys=True).encode())
             .hexdigest(), errors=err, bound_m=bound,
@@ -369,7 +495,7 @@ def profile_from_json(data: Mapping[str, Any], path: str = "", digest: str = ""
             miss_prob=float(data["miss_prob"]), dropout_rate_hz=float(drop["rate_hz"]),
             dropout_s=float(drop["duration_s"]), path=path,
             provenance=dict(data.get("provenance", {})), uncertainty_mode=mode,
-            floor_m=floor, std_factor=factor, std=std)
+            floor_m=floor, std_factor=factor, std=std, **vel)
     except (KeyError, TypeError, ValueError) as exc:
         raise InputDataError(f"perception profile {path or '<data>'} is malformed: {exc!r}; "
                              f"regenerate it with tools/perception_profile.py") from exc
@@ -396,6 +522,34 @@ def profile_from_json(data: Mapping[str, Any], path: str = "", digest: str = ""
         raise InputDataError(f"perception profile {path or '<data>'}: rates, run length and "
                              f"latency must be > 0, clip ordered, miss_prob in [0, 1)")
     return prof
+
+
+def _velocity_from_json(section: Any, mode: str, shape: tuple[int, ...]) -> dict[str, Any]:
+    """Parse the profile's ``velocity`` section into `PerceptionProfile` fields ({} if none).
+
+    Raises ValueError/KeyError/TypeError on a malformed section (reported by the caller).
+    """
+    if section is None:
+        return {}
+    verr = np.array([[v if v is not None else [np.nan] * 3 for v in fr]
+                     for fr in section["error_frames_mps"]], dtype=np.float64)
+    vstd = np.array([[np.nan if x is None else x for x in row]
+                     for row in section["std_frames_mps"]], dtype=np.float64)
+    bound = np.asarray(section["bound_mps"], dtype=np.float64)
+    unc = section["uncertainty"]
+    if unc["mode"] != mode:
+        raise ValueError(f"velocity uncertainty mode {unc['mode']!r} differs from the "
+                         f"positions' {mode!r}")
+    floor = np.asarray(unc["floor_mps"], dtype=np.float64)
+    factor = np.asarray(unc["std_factor"], dtype=np.float64)
+    if verr.shape != (*shape, 3) or vstd.shape != shape:
+        raise ValueError(f"velocity error_frames_mps {verr.shape} / std_frames_mps "
+                         f"{vstd.shape} must match the position frames {shape}")
+    for name, arr in (("bound_mps", bound), ("floor_mps", floor), ("std_factor", factor)):
+        if arr.shape != (N_KEYPOINTS,) or not np.all(arr >= 0.0):
+            raise ValueError(f"velocity {name} must be {N_KEYPOINTS} values >= 0")
+    return {"velocity_errors": verr, "velocity_bound_mps": bound, "velocity_floor_mps": floor,
+            "velocity_factor": factor, "velocity_std": vstd}
 
 
 def load_profile(path: str | Path = DEFAULT_PROFILE) -> PerceptionProfile:

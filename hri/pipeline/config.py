@@ -26,6 +26,7 @@ LoopMode = Literal["none", "restart", "bounce"]
 DetectorKind = Literal["people", "network", "keypoints2d"]
 RuleName = Literal["hri", "ssm-classic", "fixed-zones", "unguarded"]
 RestartPolicy = Literal["always", "on-failure", "never"]
+UncertaintySource = Literal["profile", "reported"]
 NodeName = Literal["perception", "safety", "controller", "simulation", "recorder"]
 TaskKind = Literal["blocks", "waypoints"]
 NODE_NAMES: tuple[NodeName, ...] = get_args(NodeName)
@@ -180,13 +181,19 @@ class SafetyConfig:
     max_perception_age_s: perception older than this means brake [s]; map_every: publish the
     heat-map every n-th hitbox set; map_voxel_m: its voxel size [m].
 
-    velocity_sigma: std [m/s] of a perceived keypoint's velocity error, per axis; the hitboxes'
-    speed bound adds k·sigma to every closing speed (`control.safety.hitboxes.HitboxModel`).
-    Measured for the ``people`` stage on the demo recording against its reference skeleton
-    (10 Hz, Kalman accel_std 1 m/s², frames away from the bounce turns): per-axis error std
-    0.57 m/s, hence 0.6. Its tails are heavier than Gaussian (p99.7 2.6 m/s > 3·0.6): gross
-    keypoint errors, for perception to remove. The skeleton message has no velocity covariance
-    yet, so one number stands for every keypoint.
+    uncertainty: how each received keypoint's reported covariances become the bounds the
+    hitboxes inflate by (`control.safety.calibration`): ``profile`` (default) calibrates them
+    with the committed perception profile (`control/scenarios/perception_profile.json`, made by
+    `tools/perception_profile.py` from `hri eval perception`: per keypoint floor + factor ·
+    reported std covering 95 % of the measured position and velocity errors) — the bounds the
+    safety suite measures the rules with; ``reported``: k · the reported position std and
+    velocity_sigma for every velocity (no calibration). Regenerate the profile when the
+    perception configuration changes.
+
+    velocity_sigma: std [m/s] of a perceived keypoint's velocity error, per axis, where no
+    calibrated velocity bound exists (``reported``, or a profile without velocities); the
+    hitboxes' speed bound adds k·sigma to every closing speed. Measured for the ``people``
+    stage on the demo recording (per-axis error RMS 0.57–0.63 m/s), hence 0.6.
 
     keypoint_hold: carry a keypoint the skeletons lose for a moment forward from its last
     measurement under the human-motion bounds (`control.safety.hitboxes.KeypointHold`; the
@@ -202,6 +209,7 @@ class SafetyConfig:
     map_voxel_m: float = 0.15
     velocity_sigma: float = 0.6
     keypoint_hold: bool = True
+    uncertainty: UncertaintySource = "profile"
 
 
 @dataclass(frozen=True)
@@ -368,7 +376,8 @@ def _safety(t: Mapping[str, Any]) -> SafetyConfig:
         map_every=_integer(t, "map_every", w, d.map_every, low=1),
         map_voxel_m=_number(t, "map_voxel_m", w, d.map_voxel_m, low=0.01, high=1.0),
         velocity_sigma=_number(t, "velocity_sigma", w, d.velocity_sigma, low=0.0, high=10.0),
-        keypoint_hold=_bool(t, "keypoint_hold", w, d.keypoint_hold))
+        keypoint_hold=_bool(t, "keypoint_hold", w, d.keypoint_hold),
+        uncertainty=_choice(t, "uncertainty", w, d.uncertainty, get_args(UncertaintySource)))
 
 
 def _controller(t: Mapping[str, Any]) -> ControllerConfig:

@@ -7,6 +7,7 @@ around the arm) is published at a lower rate for the recorder and for tools.
 from __future__ import annotations
 
 import collections
+import dataclasses
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -15,6 +16,7 @@ import numpy as np
 
 from control.kinematics import reach
 from control.robot import Robot
+from control.safety.calibration import UncertaintyCalibration
 from control.safety.heatmap import build_safety_map
 from control.safety.hitboxes import HitboxArrays, HitboxModel, KeypointHold, keypoint_accels
 from control.safety.pairs import SafetyParams
@@ -24,6 +26,25 @@ from hri.pipeline.config import SafetyConfig
 from hri.pipeline.nodes.lockstep import pull
 from hri.transport.keys import Topic
 from hri.transport.session import Node, TypedPublisher, TypedSubscriber
+
+
+def safety_calibration(cfg: SafetyConfig, k_sigma: float) -> UncertaintyCalibration:
+    """Return the keypoint uncertainty calibration the cell's ``[safety].uncertainty`` names.
+
+    ``profile``: the committed perception profile's (its velocity part falls back to
+    k · velocity_sigma when the profile has no velocity measurements); ``reported``: none.
+    """
+    reported = UncertaintyCalibration.reported(k_sigma, cfg.velocity_sigma)
+    if cfg.uncertainty == "reported":
+        return reported
+    from control.scenarios.perception_profile import load_profile
+
+    cal = load_profile().calibration(k_sigma)
+    if cal.velocity_fallback_mps.max() <= 0.0:  # no velocity section: the configured sigma
+        cal = dataclasses.replace(cal, velocity_floor_mps=reported.velocity_floor_mps,
+                                  velocity_factor=reported.velocity_factor,
+                                  velocity_fallback_mps=reported.velocity_fallback_mps)
+    return cal
 
 
 def safety_params(cfg: SafetyConfig, control_period_s: float) -> SafetyParams:
@@ -68,6 +89,8 @@ class SafetyNode:
         self.robot = robot
         self.model = model if model is not None else HitboxModel(
             velocity_sigma=cfg.velocity_sigma)
+        self.calibration = safety_calibration(cfg, self.model.k_sigma)
+        """Applied to every received skeleton first: the bounds the safety suite measures."""
         # One hold for the stream (it keeps each track apart); the suite measures with it.
         self.hold = KeypointHold(self.model.k_sigma * self.model.velocity_sigma,
                                  self.model.k_sigma,
@@ -121,11 +144,12 @@ class SafetyNode:
         A set older than the last one (the transport refuses those already) is taken as it is,
         without the hold.
         """
+        people = [self.calibration.apply(s) for s in skeletons.skeletons]
         if self.hold is None or skeletons.stamp_s < self._hold_stamp \
-                or any(s.stamp_s < self._hold_stamp for s in skeletons.skeletons):
-            return self.model.from_skeletons(skeletons.skeletons, skeletons.stamp_s)
+                or any(s.stamp_s < self._hold_stamp for s in people):
+            return self.model.from_skeletons(people, skeletons.stamp_s)
         parts = []
-        for sk in sorted(skeletons.skeletons, key=lambda s: s.stamp_s):
+        for sk in sorted(people, key=lambda s: s.stamp_s):
             parts.append(self.model.from_skeleton(*self.hold.apply(sk)))
             self._hold_stamp = max(self._hold_stamp, sk.stamp_s)
         self._hold_stamp = max(self._hold_stamp, skeletons.stamp_s)
