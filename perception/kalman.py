@@ -45,7 +45,13 @@ class KalmanParams:
     before it is reported (1 = at once);
     hide_contested: a keypoint whose measurement failed the gate is not reported until a
     measurement agrees with it again (the data and the prediction disagree: either may be
-    the wrong one).
+    the wrong one);
+    speed_rel_std: the reported velocity covariance adds (speed_rel_std · |v|)² · I to the
+    filter's own: a fast estimated speed is often a noise spike or a limb accelerating, both
+    of which a constant-velocity filter's covariance does not see (Balancing eval, fast
+    profile: Spearman correlation of |velocity error| and reported std 0.23 → 0.43 at 0.75,
+    the 99 %-coverage bound p99(|err|/std) · mean(std) 2.40 → 1.90 m/s). Only what is
+    reported changes; the filter itself does not use it.
     """
 
     accel_std: float = 8.0
@@ -55,12 +61,16 @@ class KalmanParams:
     max_age_s: float = 0.5
     confirm_updates: int = 1
     hide_contested: bool = False
+    speed_rel_std: float = 0.0
 
     def __post_init__(self) -> None:
         for name in ("accel_std", "init_vel_std", "gate", "max_age_s"):
             v = getattr(self, name)
             if not (np.isfinite(v) and v > 0):
                 raise InputDataError(f"KalmanParams.{name} is {v}; accepted: > 0")
+        if not (np.isfinite(self.speed_rel_std) and self.speed_rel_std >= 0):
+            raise InputDataError(
+                f"KalmanParams.speed_rel_std is {self.speed_rel_std}; accepted: >= 0")
         if self.restart_after < 1:
             raise InputDataError(
                 f"KalmanParams.restart_after is {self.restart_after}; accepted: >= 1")
@@ -210,9 +220,14 @@ class KeypointKalman:
         age = t - self.last_update_s
         valid = self.initialised & (age <= self.params.max_age_s) \
             & (self.support >= self.params.confirm_updates)
+        vel_cov = P[:, 3:, 3:]
+        if self.params.speed_rel_std > 0:
+            speed = np.linalg.norm(x[:, 3:], axis=1)
+            vel_cov = vel_cov + ((self.params.speed_rel_std * speed) ** 2)[:, None, None] \
+                * np.eye(3)
         return KeypointState(position=np.where(valid[:, None], x[:, :3], 0.0),
                              velocity=np.where(valid[:, None], x[:, 3:], 0.0),
                              covariance=np.where(valid[:, None, None], P[:, :3, :3], np.eye(3)),
-                             velocity_covariance=np.where(valid[:, None, None], P[:, 3:, 3:],
+                             velocity_covariance=np.where(valid[:, None, None], vel_cov,
                                                           np.eye(3)),
                              valid=np.asarray(valid), stamp_s=t + dt)

@@ -39,6 +39,7 @@ from perception.association import (
 )
 from perception.calibration import CameraModel, Rig
 from perception.kalman import KalmanParams, KeypointKalman
+from perception.limbs import BoneLengths, RecoveryParams, recover_from_one_view
 from perception.pose.estimator import PoseEstimator
 from perception.pose.types import Detections2D
 from perception.recording import RigFrame
@@ -79,6 +80,9 @@ class PeopleConfig:
     fragment_gate_px: a tracked person's missing parts are taken from other (untracked)
     detections of the view within this distance [px] of the track's prediction (0 = off);
     depth_rel_std: relative std of a depth-map value (for keypoints placed by depth);
+    one_view_recovery: a limb keypoint triangulation left invalid whose parent is measured is
+    placed on one view's ray at the track's own bone length (`perception.limbs`), chosen by
+    the track's estimate of it when that is at most recovery_prior_age_s [s] old;
     lost_s / reid_s / reid_m: see the module docstring.
     """
 
@@ -98,15 +102,22 @@ class PeopleConfig:
     fix_left_right: bool = True
     fragment_gate_px: float = 12.0
     depth_rel_std: float = 0.02
+    one_view_recovery: bool = False
+    recovery_prior_age_s: float = 0.5
+    recovery: RecoveryParams = field(default_factory=RecoveryParams)
     lost_s: float = 0.5
     reid_s: float = 10.0
     reid_m: float = 0.8
     tracking: TrackingParams = field(default_factory=TrackingParams)
     association: AssociationParams = field(default_factory=AssociationParams)
-    # at 480 px high a 6 px reprojection gate is about 5 cm at 4 m
+    # At 480 px high a 10 px reprojection gate is about 8 cm at 4 m; 6 px rejected views that
+    # merely disagree by the 2D noise (Balancing eval, fast: 158 of 1200 subject keypoint
+    # updates). sigma_px 3 and accel_std 4 (was 1.5 and 8): the same position error, velocity
+    # error median 0.62 → 0.52 m/s, p99 5.0 → 2.3 m/s (README / helper AB report).
     triangulation: TriangulationParams = field(
-        default_factory=lambda: TriangulationParams(max_reproj_px=6.0, sigma_px=1.5))
-    kalman: KalmanParams = field(default_factory=lambda: KalmanParams(max_age_s=0.1))
+        default_factory=lambda: TriangulationParams(max_reproj_px=10.0, sigma_px=3.0))
+    kalman: KalmanParams = field(default_factory=lambda: KalmanParams(
+        max_age_s=0.1, accel_std=4.0, speed_rel_std=0.75))
 
     def __post_init__(self) -> None:
         if self.schedule not in SCHEDULES:
@@ -123,8 +134,12 @@ ProfileName = Literal["fast", "accurate"]
 PROFILES: dict[ProfileName, PeopleConfig] = {
     "fast": PeopleConfig(),
     # every view each frame: a box may miss twice as many network passes for the same time
+    # its sharper 2D keypoints keep the 6 px gate: at 10 px it adds keypoints at 40.0 mm
+    # median (p90 112.7) against 39.0 (p90 101.9) with 6 px (Balancing, cam01+cam04)
     "accurate": PeopleConfig(input_width=288, input_height=512, flip=True, schedule="all",
-                             tracking=TrackingParams(max_misses=10)),
+                             tracking=TrackingParams(max_misses=10),
+                             triangulation=TriangulationParams(max_reproj_px=6.0,
+                                                               sigma_px=3.0)),
 }
 
 
@@ -151,6 +166,9 @@ class _Track:
     confidence: FloatArray
     last_centre: FloatArray = field(default_factory=lambda: np.zeros(3))  # when last seen [m]
     lost_at: FloatArray | None = None  # centroid [m] when it was lost
+    bones: BoneLengths = field(default_factory=BoneLengths)  # measured from multi-view frames
+    # keypoints whose last fused measurement was a one-view recovery
+    recovered: BoolArray = field(default_factory=lambda: np.zeros(N_KEYPOINTS, dtype=bool))
 
 
 def look_at_point(cameras: Sequence[CameraModel]) -> FloatArray:
@@ -359,7 +377,8 @@ class PeoplePipeline:
         self._last_stamp_s: float | None = None
         self._counters: dict[str, int] = {
             "frames": 0, "skipped": 0, "network_passes": 0, "full_frame_passes": 0,
-            "kcf_updates": 0, "depth_wrong_size": 0}
+            "kcf_updates": 0, "depth_wrong_size": 0,
+            "recovered_keypoints": 0}
 
     @property
     def counters(self) -> dict[str, int]:
@@ -449,6 +468,7 @@ class PeoplePipeline:
 
         depth = self._depth_images(frame)
         fused = []
+        recovered: dict[int, BoolArray] = {}
         by_track = {p.track_id: p for p in preds}
         # detections no track took: fragments of a tracked person (split by the network)
         free = [set(range(len(o))) - {g.members[v] for g in groups
@@ -483,15 +503,28 @@ class PeoplePipeline:
             tri = plausible(tri, cfg.max_body_radius_m)
             if cfg.bone_gate:
                 tri = bones_plausible(tri)
+            trk = self.people.track(g.track_id) if pred is not None else None
+            if trk is not None and cfg.one_view_recovery:
+                # lengths from multi-view keypoints only, before this frame's recoveries
+                trk.bones.add(tri.points, tri.valid)
+                prior, prior_ok = self.people.prior(trk, cfg.recovery_prior_age_s)
+                tri, rec = recover_from_one_view(
+                    tri, [self.cameras[v] for v in vs], obs, trk.bones, prior, prior_ok,
+                    cfg.triangulation.sigma_px, cfg.triangulation.min_confidence,
+                    cfg.recovery)
+                recovered[trk.track_id] = rec
             if cfg.reach_gate:
                 tri = reach_plausible(tri, pred)
             if int(tri.valid.sum()) < cfg.min_keypoints:
                 continue
+            if g.track_id in recovered:
+                recovered[g.track_id] &= tri.valid
+                self._counters["recovered_keypoints"] += int(recovered[g.track_id].sum())
             fused.append((g.track_id, tri, len(vs)))
         t6 = self._clock()
         stages["triangulation"] = 1e3 * (t6 - t5)
 
-        self.people.update(stamp, fused)
+        self.people.update(stamp, fused, recovered)
         stages["kalman"] = 1e3 * (self._clock() - t6)
         return PeopleResult(self.people.publish(stamp, frame.frame_index),
                             self.people.subject_id, stages, tuple(network_views))
@@ -603,9 +636,28 @@ class Tracks3D:
             preds.append(TrackPrediction(trk.track_id, s.position, s.valid))
         return preds
 
+    def track(self, track_id: int | None) -> _Track | None:
+        """Return the live track of an id (None when there is none)."""
+        return next((t for t in self.tracks if t.track_id == track_id), None)
+
+    def prior(self, trk: _Track, max_age_s: float) -> tuple[FloatArray, BoolArray]:
+        """Return the track's estimate (K, 3) [m] of each keypoint now and which are usable (K,).
+
+        Usable: updated at most max_age_s [s] ago, which may be older than the filter's own
+        max_age_s (a keypoint it no longer reports): a root choice needs a rough prior only.
+        """
+        kf = trk.kalman
+        now = kf.stamp_s if kf.stamp_s is not None else -np.inf
+        ok = kf.initialised & ((now - kf.last_update_s) <= max_age_s)
+        return kf.x[:, :3].copy(), np.asarray(ok)
+
     def update(self, stamp_s: float,
-               fused: Sequence[tuple[int | None, Triangulated, int]]) -> None:
-        """Fuse this frame's people: (track id or None for a new person, points, n views)."""
+               fused: Sequence[tuple[int | None, Triangulated, int]],
+               recovered: Mapping[int, BoolArray] | None = None) -> None:
+        """Fuse this frame's people: (track id or None for a new person, points, n views).
+
+        recovered: track id → keypoints of its measurement placed from one view (bookkeeping).
+        """
         by_id = {t.track_id: t for t in self.tracks}
         for track_id, tri, n_views in fused:
             known = by_id.get(track_id) if track_id is not None else None
@@ -614,7 +666,12 @@ class Tracks3D:
                     continue
                 known = self._start(tri.points, tri.valid, stamp_s)
                 by_id[known.track_id] = known
-            known.kalman.update(tri.points, tri.covariance, tri.valid)
+            used = known.kalman.update(tri.points, tri.covariance, tri.valid)
+            rec = (recovered or {}).get(track_id) if track_id is not None else None
+            if rec is not None:
+                known.recovered = np.where(used, rec, known.recovered)
+            else:
+                known.recovered = np.where(used, False, known.recovered)
             known.confidence = np.where(tri.valid, tri.confidence, known.confidence * 0.5)
             known.last_seen_s = stamp_s
             state = known.kalman.state()
