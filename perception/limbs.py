@@ -6,7 +6,17 @@ parent: the ray meets the sphere of that radius around the parent in up to two p
 the one nearest the track's own prior (its Kalman estimate) is taken. The bone's length is the
 track's own, measured from multi-view frames (`BoneLengths`). The covariance is honest: the
 pixel noise across the ray; along it, how far the root moves when the bone length changes by
-its std (large where the ray grazes the sphere), plus the parent's own covariance.
+its std and when the ray's distance to the parent changes by the pixel noise and the parent's
+error (both unbounded where the ray grazes the sphere), plus the parent's own covariance.
+
+Measured on the Balancing recording (fast profile, cam01+cam04; `PeopleConfig.one_view_recovery`,
+off by default): the 2D keypoints that one view alone has are themselves poor there (8 px median,
+55 px p90 from the reference's projection) and so are their parents (112 mm median), so a
+recovery is rarely right: fusing every recovery left the recovered keypoints at 143–183 mm median
+(p90 330 mm) and dragged the rest (p90 134 → 180 mm); recovering only keypoints that no
+multi-view measurement keeps alive, with the covariance limits below, recovers 8 keypoint-frames
+(missing 180 → 172) at 93 mm median (max 113 mm). The cause of most missing keypoints is the
+network not finding the part in the second view at all.
 """
 
 from __future__ import annotations
@@ -25,12 +35,12 @@ from perception.triangulation import Triangulated
 FloatArray = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]
 
-# (parent, child) COCO-18 pairs in recovery order: a child recovered here may be the parent
-# of the next one (hip → knee → ankle, shoulder → elbow → wrist; the other hip or shoulder
-# for a hip or a shoulder).
+# (parent, child) COCO-18 pairs in recovery order: with `RecoveryParams.chain` a child
+# recovered here may be the parent of the next (hip → knee → ankle, shoulder → elbow → wrist).
+# A hip from the other hip was measured the worst (Balancing eval: 302 mm median at the time
+# of recovery; OpenPose's hips are loosely defined), so hips and shoulders are never children.
 LIMB_CHAIN: tuple[tuple[int, int], ...] = (
-    (11, 8), (8, 11), (8, 9), (11, 12), (9, 10), (12, 13),
-    (5, 2), (2, 5), (2, 3), (5, 6), (3, 4), (6, 7),
+    (8, 9), (11, 12), (9, 10), (12, 13), (2, 3), (5, 6), (3, 4), (6, 7),
 )
 
 
@@ -84,8 +94,8 @@ class BoneLengths:
         """Add the lengths of every bone whose two keypoints are valid in points (K, 3) [m]."""
         for a, b in LIMB_CHAIN:
             key = self._key(a, b)
-            if a > b or not (valid[a] and valid[b]):
-                continue  # each unordered pair once
+            if not (valid[a] and valid[b]):
+                continue
             length = float(np.linalg.norm(points[a] - points[b]))
             n = self.count.get(key, 0) + 1
             mean = self._mean.get(key, 0.0)
@@ -94,7 +104,6 @@ class BoneLengths:
             self.count[key] = n
             self._mean[key] = mean
             self._m2[key] = self._m2.get(key, 0.0) + delta * (length - mean)
-        # (8, 11) and (2, 5) appear as (11, 8)/(5, 2) too: the a > b skip counts them once
 
     def length(self, a: int, b: int, min_samples: int, min_std_m: float
                ) -> tuple[float, float] | None:
@@ -158,15 +167,23 @@ def recover_point(cam: CameraModel, uv_px: FloatArray, sigma_px: float, parent: 
     t0 = float(np.dot(parent - origin, d))
     rho = float(np.linalg.norm(origin + t0 * d - parent))
 
-    def half_chord(length: float) -> float:
-        return float(np.sqrt(max(length**2 - rho**2, 0.0)))
+    def half_chord(length: float, r: float = rho) -> float:
+        return float(np.sqrt(max(length**2 - r**2, 0.0)))
 
     length = max(bone_m, rho)
     h = half_chord(length)
-    along = max(half_chord(length + bone_std_m) - h, h - half_chord(length - bone_std_m))
+    across = sigma_px * t / float(cam.K[0, 0])
+    # the root moves along the ray when the bone length changes (σ_L) and when the ray's
+    # distance ρ to the parent changes (pixel noise across the ray, the parent's own error):
+    # ∂h/∂ρ = −ρ/h, unbounded where the ray grazes the sphere
+    parent_std = float(np.sqrt(max(np.linalg.eigvalsh(parent_cov)[-1], 0.0)))
+    d_rho = float(np.hypot(across, parent_std))
+    by_length = max(half_chord(length + bone_std_m) - h, h - half_chord(length - bone_std_m))
+    by_rho = max(h - half_chord(length, rho + d_rho),
+                 half_chord(length, max(rho - d_rho, 0.0)) - h)
+    along = float(np.hypot(by_length, by_rho))
     if along > params.max_along_std_m:
         return None
-    across = sigma_px * t / float(cam.K[0, 0])
     cov = across**2 * (np.eye(3) - np.outer(d, d)) + along**2 * np.outer(d, d) \
         + np.asarray(parent_cov, dtype=np.float64)
     return point, cov

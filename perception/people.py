@@ -169,6 +169,8 @@ class _Track:
     bones: BoneLengths = field(default_factory=BoneLengths)  # measured from multi-view frames
     # keypoints whose last fused measurement was a one-view recovery
     recovered: BoolArray = field(default_factory=lambda: np.zeros(N_KEYPOINTS, dtype=bool))
+    # when each keypoint last had a multi-view measurement fused [s]
+    last_measured_s: FloatArray = field(default_factory=lambda: np.full(N_KEYPOINTS, -np.inf))
 
 
 def look_at_point(cameras: Sequence[CameraModel]) -> FloatArray:
@@ -508,6 +510,9 @@ class PeoplePipeline:
                 # lengths from multi-view keypoints only, before this frame's recoveries
                 trk.bones.add(tri.points, tri.valid)
                 prior, prior_ok = self.people.prior(trk, cfg.recovery_prior_age_s)
+                # only keypoints that multi-view measurements no longer keep alive: a one-view
+                # recovery is less accurate than the filter's own short extrapolation
+                prior_ok &= (stamp - trk.last_measured_s) > cfg.kalman.max_age_s
                 tri, rec = recover_from_one_view(
                     tri, [self.cameras[v] for v in vs], obs, trk.bones, prior, prior_ok,
                     cfg.triangulation.sigma_px, cfg.triangulation.min_confidence,
@@ -668,10 +673,9 @@ class Tracks3D:
                 by_id[known.track_id] = known
             used = known.kalman.update(tri.points, tri.covariance, tri.valid)
             rec = (recovered or {}).get(track_id) if track_id is not None else None
-            if rec is not None:
-                known.recovered = np.where(used, rec, known.recovered)
-            else:
-                known.recovered = np.where(used, False, known.recovered)
+            rec = rec if rec is not None else np.zeros(len(used), dtype=bool)
+            known.recovered = np.where(used, rec, known.recovered)
+            known.last_measured_s = np.where(used & ~rec, stamp_s, known.last_measured_s)
             known.confidence = np.where(tri.valid, tri.confidence, known.confidence * 0.5)
             known.last_seen_s = stamp_s
             state = known.kalman.state()

@@ -163,3 +163,30 @@ def test_bad_use_is_refused() -> None:
         KalmanParams(accel_std=0)
     kf.update(np.full((1, 3), np.nan), np.eye(3)[None], np.ones(1, bool))  # NaN: ignored
     assert not kf.initialised[0]
+
+
+def test_reported_velocity_std_grows_with_speed() -> None:
+    """speed_rel_std adds (k·|v|)² to the reported velocity covariance, nothing to the filter."""
+    plain = KeypointKalman(2, KalmanParams(accel_std=2.0))
+    grown = KeypointKalman(2, KalmanParams(accel_std=2.0, speed_rel_std=0.5))
+    R = np.tile(np.eye(3) * 1e-4, (2, 1, 1))
+    valid = np.ones(2, bool)
+    for k in range(10):  # keypoint 0 still, keypoint 1 moving at 2 m/s along x
+        t = k / 30
+        z = np.array([[0.0, 0.0, 1.0], [2.0 * t, 0.0, 1.0]])
+        for kf in (plain, grown):
+            kf.predict(t)
+            kf.update(z, R, valid)
+    a, b = plain.state(), grown.state()
+    np.testing.assert_allclose(a.velocity, b.velocity)
+    np.testing.assert_allclose(a.covariance, b.covariance)
+    speed = np.linalg.norm(b.velocity, axis=1)
+    assert speed[1] > 1.5 > speed[0]
+    extra = b.velocity_covariance - a.velocity_covariance
+    np.testing.assert_allclose(extra, (0.5 * speed[:, None, None]) ** 2 * np.eye(3), atol=1e-12)
+    future = grown.predict_to(0.5)
+    s_f = np.linalg.norm(future.velocity, axis=1)
+    assert np.all(np.linalg.eigvalsh(future.velocity_covariance)[:, 0]
+                  >= (0.5 * s_f) ** 2 - 1e-12)
+    with pytest.raises(InputDataError, match="speed_rel_std is -1"):
+        KalmanParams(speed_rel_std=-1)
