@@ -95,7 +95,13 @@ def main() -> int:
                         help="only recompute the trends of a saved report (rewritten in place)")
     parser.add_argument("--in-process", type=int, default=0, metavar="FRAMES",
                         help="step the perception node in this process for FRAMES frames")
+    parser.add_argument("--node", choices=("perception", "controller", "simulation"),
+                        default="perception",
+                        help="in-process: the node stepped (controller, simulation: FRAMES "
+                             "are control periods)")
     parser.add_argument("--sample-frames", type=int, default=250)
+    parser.add_argument("--trace-depth", type=int, default=4,
+                        help="frames kept per traced allocation (--tracemalloc)")
     parser.add_argument("--arenas", type=int, default=None,
                         help="glibc malloc arenas (in-process; 0 = glibc default)")
     parser.add_argument("--trim-s", type=float, default=None,
@@ -107,7 +113,7 @@ def main() -> int:
                         help="trace the Python heap (in-process; slows it ~3x)")
     args = parser.parse_args()
     if args.in_process > 0:
-        return in_process(args)
+        return in_process(args) if args.node == "perception" else in_process_arm(args)
     if args.analyse is not None:
         saved: dict[str, Any] = json.loads(args.analyse.read_text())
         _finish(saved, None, None)
@@ -239,8 +245,6 @@ def in_process(args: argparse.Namespace) -> int:
     trim_s = live.TRIM_S if args.trim_s is None else args.trim_s
     if arenas > 0:  # first, before any thread exists
         limit_arenas(arenas)
-    import tracemalloc
-
     from hri.pipeline.config import CellConfig, load_cell_config
     from hri.pipeline.nodes.perception import PerceptionNode, make_detector
     from hri.pipeline.nodes.source import SourceItem
@@ -264,47 +268,18 @@ def in_process(args: argparse.Namespace) -> int:
 
     trimmer = HeapTrimmer(trim_s, timed_trim) if trim_s > 0 else None
     report: dict[str, Any] = {
-        "mode": "in-process", "frames": args.in_process, "arenas": arenas, "trim_s": trim_s,
-        "detector": cfg.perception.detector, "every": cfg.perception.every,
-        "rss_start_mib": round(rss_mib(), 2), "samples": []}
-    if args.tracemalloc:
-        tracemalloc.start(4)
-    base: tracemalloc.Snapshot | None = None
-    t0 = time.monotonic()
-    for i in range(args.in_process):
+        "mode": "in-process", "node": "perception", "frames": args.in_process,
+        "arenas": arenas, "trim_s": trim_s, "detector": cfg.perception.detector,
+        "every": cfg.perception.every, "rss_start_mib": round(rss_mib(), 2), "samples": []}
+
+    def step(i: int) -> None:
         tick = i * cfg.perception.every
         index, direction = tl.position(tick)
         node.step(SourceItem(RigFrame(views=cache[index], stamp_s=tl.start_s + tick / tl.fps,
                                       frame_index=index), tick, direction))
-        if trimmer is not None:
-            trimmer.maybe_trim(time.monotonic())
-        if i % args.sample_frames == 0 or i == args.in_process - 1:
-            sample = {"frame": i, "t_s": round(time.monotonic() - t0, 1),
-                      "rss_mib": round(rss_mib(), 2)}
-            if args.sample_trimmed:
-                trim_heap()
-                sample["rss_trimmed_mib"] = round(rss_mib(), 2)
-            if args.tracemalloc:
-                sample["traced_mib"] = round(tracemalloc.get_traced_memory()[0] / 2**20, 3)
-                if base is None and i >= 2 * args.sample_frames:
-                    base = tracemalloc.take_snapshot()
-            report["samples"].append(sample)
-            print(json.dumps(sample), flush=True)
-    if base is not None:
-        top = tracemalloc.take_snapshot().compare_to(base, "traceback")[:5]
-        report["traced_growth"] = [{"kib": round(st.size_diff / 1024, 1),
-                                    "count": st.count_diff,
-                                    "where": st.traceback.format()[-6:]} for st in top]
-    # least squares over the second half (a trimmed heap is a sawtooth: no end-to-end diff);
-    # "slope_per_min" of `trend` here is per 1000 frames
-    s = [x for x in report["samples"] if x["frame"] >= report["samples"][-1]["frame"] / 2]
-    report["rss_trend_second_half_per_1000_frames"] = trend(
-        np.array([x["frame"] / 1000 for x in s], dtype=float),
-        np.array([x["rss_mib"] for x in s], dtype=float))
-    if args.sample_trimmed:
-        report["rss_trimmed_trend_second_half_per_1000_frames"] = trend(
-            np.array([x["frame"] / 1000 for x in s], dtype=float),
-            np.array([x["rss_trimmed_mib"] for x in s], dtype=float))
+
+    _drive(step, args, report,
+           None if trimmer is None else lambda: trimmer.maybe_trim(time.monotonic()))
     report["trims"] = 0 if trimmer is None else trimmer.trims
     report["trim_ms"] = {"p50": _pct(trim_ms, 50), "max": max(trim_ms, default=math.nan)}
     text = json.dumps(report, indent=1)
@@ -312,6 +287,136 @@ def in_process(args: argparse.Namespace) -> int:
         args.json.write_text(text + "\n")
     print(json.dumps({k: v for k, v in report.items() if k != "samples"}, indent=1))
     return 0
+
+
+def in_process_arm(args: argparse.Namespace) -> int:
+    """Step the controller or the simulation node alone, in this process, for N periods.
+
+    As the daemon builds it (`live.run_node`: ``history=live.HISTORY``, ``keep_series=False``),
+    without zenoh and without pacing, on the play clock's grid k·T. The controller gets the
+    recording's ground-truth hitboxes at the perception rate (every ``every``-th source frame)
+    and an arm moving along the task's waypoints; the simulation gets a repeating command
+    schedule (full speed, half speed, brake) and the ground-truth people. So each node's own
+    growth is measured apart from the other's.
+    """
+    from control.safety.limits import SpeedDecision
+    from hri.messages import ArmState
+    from hri.pipeline import live
+    from hri.pipeline.config import CellConfig, load_cell_config
+    from hri.pipeline.nodes.controller import ControllerNode
+    from hri.pipeline.nodes.safety import safety_params
+    from hri.pipeline.nodes.simulation import SimulationNode
+    from hri.pipeline.replay import build_scene
+    from hri.pipeline.task import WaypointCycle
+
+    cfg = load_cell_config(args.config) if args.config is not None else CellConfig()
+    scene = build_scene(cfg, None)
+    T = cfg.controller.period_s
+    tl = scene.timeline
+    task = WaypointCycle.for_task(scene.robot, cfg.task)
+    w = np.asarray(task.waypoints)
+    segment_s = 2.0  # synthetic arm (controller run): this long per waypoint segment
+    perception_s = cfg.perception.every / tl.fps
+    step: Any
+    if args.node == "controller":
+        ctl = ControllerNode(scene.robot, cfg.safety, safety_params(cfg.safety, T), None,
+                             task_waypoints=task.waypoints, history=live.HISTORY)
+        next_hb = [tl.start_s]
+
+        def step(k: int) -> None:
+            now = tl.start_s + k * T
+            if now >= next_hb[0]:
+                truth = scene.truth(now)
+                if truth is not None:
+                    ctl.offer_hitboxes(truth.to_message(seq=k))
+                next_hb[0] += perception_s
+            u, i = math.modf((k * T) / segment_s)
+            a, b = w[int(i) % len(w)], w[(int(i) + 1) % len(w)]
+            ctl.offer_arm_state(ArmState(stamp_s=now, q=a + u * (b - a), qd=(b - a) / segment_s))
+            ctl.step(now)
+    else:
+        sim = SimulationNode(scene.robot, cfg.controller, task, None, truth=scene.truth,
+                             keep_series=False)
+        n = scene.robot.dof
+        schedule = ((1.5, SpeedDecision(1.0, np.full(n, 100.0), False, "ok")),
+                    (1.0, SpeedDecision(0.5, np.full(n, 1.0), False, "limited")),
+                    (0.5, SpeedDecision(0.0, np.zeros(n), True, "stopped")))
+        cycle_s = sum(d for d, _ in schedule)
+
+        def step(k: int) -> None:
+            now = tl.start_s + k * T
+            phase = (k * T) % cycle_s
+            dec = schedule[-1][1]
+            for dur, d in schedule:
+                if phase < dur:
+                    dec = d
+                    break
+                phase -= dur
+            sim.offer_command(dec.to_command(stamp_s=now), now)
+            sim.step(now + live.ARM_PHASE * T)
+
+    report: dict[str, Any] = {
+        "mode": "in-process", "node": args.node, "periods": args.in_process, "period_s": T,
+        "history": live.HISTORY, "rss_start_mib": round(rss_mib(), 2), "samples": []}
+    _drive(step, args, report)
+    if args.node == "controller":
+        c = ctl.counters
+        report["series_len"] = {"latency_s": len(c.latency_s), "gaps_m": len(c.gaps_m),
+                                "events": len(c.events), "closest": len(c.closest)}
+    else:
+        report["stats"] = {"cycles": sim.stats.cycles, "oracle": sim.stats.oracle}
+        sim.close()
+    text = json.dumps(report, indent=1)
+    if args.json is not None:
+        args.json.write_text(text + "\n")
+    print(json.dumps({k: v for k, v in report.items() if k != "samples"}, indent=1))
+    return 0
+
+
+def _drive(step: Any, args: argparse.Namespace, report: dict[str, Any],
+           after: Any = None) -> None:
+    """Call ``step(i)`` for i < ``--in-process``; RSS (and the traced heap) every sample."""
+    import gc
+    import tracemalloc
+
+    n, every = args.in_process, args.sample_frames
+    if args.tracemalloc:
+        tracemalloc.start(args.trace_depth)
+    base: tracemalloc.Snapshot | None = None
+    t0 = time.monotonic()
+    for i in range(n):
+        step(i)
+        if after is not None:
+            after()
+        if i % every == 0 or i == n - 1:
+            sample: dict[str, Any] = {"frame": i, "t_s": round(time.monotonic() - t0, 1),
+                                      "rss_mib": round(rss_mib(), 3)}
+            if args.sample_trimmed:
+                from hri.pipeline.memory import trim_heap
+
+                trim_heap()
+                sample["rss_trimmed_mib"] = round(rss_mib(), 3)
+            if args.tracemalloc:
+                sample["traced_mib"] = round(tracemalloc.get_traced_memory()[0] / 2**20, 4)
+                if base is None and i >= 2 * every:
+                    base = tracemalloc.take_snapshot()
+            sample["gc_objects"] = len(gc.get_objects())
+            report["samples"].append(sample)
+            print(json.dumps(sample), flush=True)
+    if base is not None:
+        top = tracemalloc.take_snapshot().compare_to(base, "traceback")[:8]
+        report["traced_growth"] = [{"kib": round(st.size_diff / 1024, 1),
+                                    "count": st.count_diff,
+                                    "where": st.traceback.format()[-2 * args.trace_depth:]}
+                                   for st in top]
+    # least squares over the second half (a trimmed heap is a sawtooth: no end-to-end diff);
+    # "slope_per_min" of `trend` here is per 1000 frames (periods)
+    s = [x for x in report["samples"] if x["frame"] >= report["samples"][-1]["frame"] / 2]
+    x = np.array([v["frame"] / 1000 for v in s], dtype=float)
+    for key in ("rss_mib", "rss_trimmed_mib", "traced_mib", "gc_objects"):
+        if key in s[0]:
+            report[f"{key}_trend_second_half_per_1000"] = trend(
+                x, np.array([v[key] for v in s], dtype=float))
 
 
 def _finish(report: dict[str, Any], sup: Any, sub: Any) -> None:

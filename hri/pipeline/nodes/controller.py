@@ -31,6 +31,7 @@ from control.safety.pairs import SafetyParams
 from hri.messages import ArmState, BodyRegion, HitboxSet, SpeedCommand
 from hri.pipeline.config import SafetyConfig
 from hri.pipeline.nodes.lockstep import pull
+from hri.pipeline.window import SampleWindow
 from hri.transport.health import HealthWatcher
 from hri.transport.keys import Topic
 from hri.transport.session import Node, TypedPublisher, TypedSubscriber
@@ -108,7 +109,9 @@ class ControllerCounters:
 
     latency_s: for each perception result, its camera stamp to the first period that used it.
     The per-sample series keep the newest ``history`` samples (None: all, for a replay's
-    summary); a daemon runs for days, and a list growing at 100 Hz is a leak.
+    summary); a daemon runs for days, and a list growing at 100 Hz is a leak. The float series
+    are `SampleWindow`s, whose memory is taken whole when they are built: a ``deque(maxlen)``
+    filling at the perception rate (10 Hz) grew for 1000 s of a soak before it was full.
     """
 
     history: int | None = None
@@ -116,17 +119,18 @@ class ControllerCounters:
     states: dict[str, int] = field(default_factory=lambda: dict.fromkeys(WATCHDOG_STATES, 0))
     late_dropped: int = 0
     clock_jumps: int = 0
-    latency_s: collections.deque[float] = field(init=False)
+    latency_s: SampleWindow = field(init=False)
     events: collections.deque[str] = field(init=False)
-    gaps_m: collections.deque[float] = field(init=False)
+    """Faults in words (clock jumps), the newest ``history``."""
+    gaps_m: SampleWindow = field(init=False)
     """Per cycle with hitboxes: smallest link–hitbox surface gap of the perceived people [m]."""
     closest: collections.Counter[str] = field(default_factory=collections.Counter)
     """Per slowed or stopped cycle: the closest hitbox's region, ``(unmeasured)`` when it is."""
 
     def __post_init__(self) -> None:
-        self.latency_s = collections.deque(maxlen=self.history)
+        self.latency_s = SampleWindow(self.history)
         self.events = collections.deque(maxlen=self.history)
-        self.gaps_m = collections.deque(maxlen=self.history)
+        self.gaps_m = SampleWindow(self.history)
 
 
 class ControllerNode:
