@@ -232,3 +232,38 @@ def recover_from_one_view(tri: Triangulated, cameras: Sequence[CameraModel],
     if not recovered.any():
         return tri, recovered
     return replace(tri, points=points, covariance=cov, valid=valid, confidence=conf), recovered
+
+
+def ray_measurements(tri: Triangulated, cameras: Sequence[CameraModel],
+                     observations: Sequence[Observation], prior: FloatArray,
+                     prior_valid: BoolArray, sigma_px: float, min_confidence: float,
+                     along_std_m: float) -> tuple[Triangulated, BoolArray]:
+    """Turn keypoints exactly one view sees into ray measurements for a live Kalman keypoint.
+
+    A keypoint triangulation left invalid, seen by one view only, whose track estimate
+    prior (K, 3) [m] is valid (prior_valid (K,)) gets the point of the view's ray nearest
+    the prior, with covariance: the pixel noise across the ray, along_std_m [m] along it.
+    With along_std_m far above the prior's std this is the filter's 2D (bearing) update:
+    the view corrects the keypoint across its ray and the depth stays the prediction's.
+    Returns the new Triangulated and which keypoints were added (K,).
+    """
+    seen = np.stack([(o.confidence >= min_confidence)
+                     & np.all(np.isfinite(o.keypoints_px), axis=1) for o in observations])
+    want = ~tri.valid & prior_valid & (seen.sum(axis=0) == 1)
+    if not want.any():
+        return tri, want
+    points = tri.points.copy()
+    cov = tri.covariance.copy()
+    conf = tri.confidence.copy()
+    for k in np.flatnonzero(want):
+        v = int(np.flatnonzero(seen[:, k])[0])
+        cam, obs = cameras[v], observations[v]
+        origin, d = camera_ray(cam, obs.keypoints_px[k])
+        t = max(float(np.dot(prior[k] - origin, d)), 0.0)
+        c = float(obs.confidence[k])
+        across = sigma_px / np.sqrt(c) * t / float(cam.K[0, 0])
+        points[k] = origin + t * d
+        cov[k] = across**2 * (np.eye(3) - np.outer(d, d)) + along_std_m**2 * np.outer(d, d)
+        conf[k] = c
+    return replace(tri, points=points, covariance=cov, valid=tri.valid | want,
+                   confidence=conf), want

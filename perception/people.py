@@ -39,7 +39,7 @@ from perception.association import (
 )
 from perception.calibration import CameraModel, Rig
 from perception.kalman import KalmanParams, KeypointKalman
-from perception.limbs import BoneLengths, RecoveryParams, recover_from_one_view
+from perception.limbs import BoneLengths, RecoveryParams, ray_measurements, recover_from_one_view
 from perception.pose.estimator import PoseEstimator
 from perception.pose.types import Detections2D
 from perception.recording import RigFrame
@@ -83,6 +83,13 @@ class PeopleConfig:
     one_view_recovery: a limb keypoint triangulation left invalid whose parent is measured is
     placed on one view's ray at the track's own bone length (`perception.limbs`), chosen by
     the track's estimate of it when that is at most recovery_prior_age_s [s] old;
+    ray_updates: a keypoint exactly one view sees, whose Kalman keypoint is live, is fused as
+    a ray (bearing) measurement, ray_along_std_m [m] along the ray (`limbs.ray_measurements`).
+    Both are off: measured on Balancing (fast, cam01+cam04) the keypoints one view alone has
+    are too often wrong — ray updates cut the missing keypoint-frames 180 → 134 but those
+    they add are 119 mm median, 652 mm p90 from the reference (their reported std 282 mm
+    median, |err|/std p90 2.8, as calibrated as the rest) and the others' p90 grows 137 →
+    140 mm;
     lost_s / reid_s / reid_m: see the module docstring.
     """
 
@@ -103,6 +110,8 @@ class PeopleConfig:
     fragment_gate_px: float = 12.0
     depth_rel_std: float = 0.02
     one_view_recovery: bool = False
+    ray_updates: bool = False
+    ray_along_std_m: float = 3.0
     recovery_prior_age_s: float = 0.5
     recovery: RecoveryParams = field(default_factory=RecoveryParams)
     lost_s: float = 0.5
@@ -522,6 +531,12 @@ class PeoplePipeline:
                 tri = reach_plausible(tri, pred)
             if int(tri.valid.sum()) < cfg.min_keypoints:
                 continue
+            if pred is not None and cfg.ray_updates:
+                tri, ray = ray_measurements(
+                    tri, [self.cameras[v] for v in vs], obs, pred.points, pred.valid,
+                    cfg.triangulation.sigma_px, cfg.triangulation.min_confidence,
+                    cfg.ray_along_std_m)
+                recovered[pred.track_id] = recovered.get(pred.track_id, ray) | ray
             if g.track_id in recovered:
                 recovered[g.track_id] &= tri.valid
                 self._counters["recovered_keypoints"] += int(recovered[g.track_id].sum())

@@ -14,6 +14,7 @@ from perception.limbs import (
     BoneLengths,
     RecoveryParams,
     camera_ray,
+    ray_measurements,
     ray_sphere,
     recover_from_one_view,
     recover_point,
@@ -203,3 +204,39 @@ def test_params_are_checked() -> None:
         RecoveryParams(min_samples=0)
     with pytest.raises(InputDataError, match="max_prior_m is -1"):
         RecoveryParams(max_prior_m=-1)
+
+
+def test_ray_measurement_corrects_across_the_ray_only() -> None:
+    cams = rig()
+    pts = np.zeros((18, 3))
+    wrist = np.array([0.1, 0.2, 1.1])
+    pts[R_WRIST] = wrist
+    uv = np.stack([c.project(pts) for c in cams])
+    conf = np.zeros((2, 18))
+    conf[0, R_WRIST] = 1.0
+    uv[1] = np.nan
+    uv[0, conf[0] == 0] = np.nan
+    tri = triangulate(cams, uv, conf)
+    obs = [Observation(uv[i], conf[i]) for i in range(2)]
+    prior = np.zeros((18, 3))
+    o, d = camera_ray(cams[0], uv[0, R_WRIST])
+    offset = np.cross(d, [0.0, 0.0, 1.0])
+    offset /= np.linalg.norm(offset)
+    prior[R_WRIST] = wrist + 0.3 * d + 0.05 * offset  # off in depth and across the ray
+    live = np.zeros(18, bool)
+    live[R_WRIST] = True
+    out, ray = ray_measurements(tri, cams, obs, prior, live, 1.0, 0.05, 3.0)
+    assert ray[R_WRIST] and ray.sum() == 1
+    p = out.points[R_WRIST]
+    # on the ray (the view's information) at the prior's depth (the filter's)
+    assert np.linalg.norm(np.cross(p - o, d)) < 1e-9
+    assert np.dot(p - o, d) == pytest.approx(np.dot(prior[R_WRIST] - o, d))
+    assert np.linalg.norm(p - (wrist + 0.3 * d)) < 1e-6
+    cov = out.covariance[R_WRIST]
+    assert np.sqrt(d @ cov @ d) == pytest.approx(3.0)
+    assert np.sqrt(offset @ cov @ offset) < 0.01  # ~1 px at 4 m
+    # no live track keypoint, or two views that see it: nothing added
+    assert not ray_measurements(tri, cams, obs, prior, ~live, 1.0, 0.05, 3.0)[1].any()
+    both = [Observation(uv[0], conf[0]), Observation(uv[0], conf[0])]
+    assert not ray_measurements(tri, [cams[0], cams[0]], both, prior, live, 1.0, 0.05,
+                                3.0)[1].any()
