@@ -12,6 +12,7 @@ per-joint offset is expected and reported per joint.
 from __future__ import annotations
 
 import argparse
+import hashlib
 import time
 import warnings
 from collections.abc import Callable
@@ -255,7 +256,17 @@ def config_json(options: RunOptions) -> dict[str, Any]:
             "threads": options.threads, "workers": options.workers,
             "image_height": c.image_height, "input_size": [c.input_width, c.input_height],
             "flip": c.flip, "schedule": c.schedule, "full_every": c.full_every,
-            "kcf_scale": c.tracking.kcf_scale, "fragment_gate_px": c.fragment_gate_px}
+            "kcf_scale": c.tracking.kcf_scale, "fragment_gate_px": c.fragment_gate_px,
+            "people_config_sha256": people_config_digest(c)}
+
+
+def people_config_digest(config: PeopleConfig) -> str:
+    """Return a digest of every field of a `PeopleConfig` (nested ones included).
+
+    Measurements made with one configuration (the safety suite's perception profile) record
+    it, so a changed configuration is noticed.
+    """
+    return hashlib.sha256(repr(config).encode()).hexdigest()
 
 
 # ---------------------------------------------------------------- shared CLI options
