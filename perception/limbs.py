@@ -237,7 +237,8 @@ def recover_from_one_view(tri: Triangulated, cameras: Sequence[CameraModel],
 def ray_measurements(tri: Triangulated, cameras: Sequence[CameraModel],
                      observations: Sequence[Observation], prior: FloatArray,
                      prior_valid: BoolArray, sigma_px: float, min_confidence: float,
-                     along_std_m: float) -> tuple[Triangulated, BoolArray]:
+                     along_std_m: float, gate_px: float = np.inf
+                     ) -> tuple[Triangulated, BoolArray]:
     """Turn keypoints exactly one view sees into ray measurements for a live Kalman keypoint.
 
     A keypoint triangulation left invalid, seen by one view only, whose track estimate
@@ -245,6 +246,8 @@ def ray_measurements(tri: Triangulated, cameras: Sequence[CameraModel],
     the prior, with covariance: the pixel noise across the ray, along_std_m [m] along it.
     With along_std_m far above the prior's std this is the filter's 2D (bearing) update:
     the view corrects the keypoint across its ray and the depth stays the prediction's.
+    A view's keypoint farther than gate_px [px] from the prior's projection is not used (a
+    fixed image-space gate: the prior's own covariance may be wide enough to pass anything).
     Returns the new Triangulated and which keypoints were added (K,).
     """
     seen = np.stack([(o.confidence >= min_confidence)
@@ -258,6 +261,11 @@ def ray_measurements(tri: Triangulated, cameras: Sequence[CameraModel],
     for k in np.flatnonzero(want):
         v = int(np.flatnonzero(seen[:, k])[0])
         cam, obs = cameras[v], observations[v]
+        if np.isfinite(gate_px):
+            uv_prior = cam.project(prior[k][None])[0]
+            if not np.linalg.norm(uv_prior - obs.keypoints_px[k]) <= gate_px:
+                want[k] = False
+                continue
         origin, d = camera_ray(cam, obs.keypoints_px[k])
         t = max(float(np.dot(prior[k] - origin, d)), 0.0)
         c = float(obs.confidence[k])
@@ -265,5 +273,7 @@ def ray_measurements(tri: Triangulated, cameras: Sequence[CameraModel],
         points[k] = origin + t * d
         cov[k] = across**2 * (np.eye(3) - np.outer(d, d)) + along_std_m**2 * np.outer(d, d)
         conf[k] = c
+    if not want.any():
+        return tri, want
     return replace(tri, points=points, covariance=cov, valid=tri.valid | want,
                    confidence=conf), want

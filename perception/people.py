@@ -85,11 +85,12 @@ class PeopleConfig:
     the track's estimate of it when that is at most recovery_prior_age_s [s] old;
     ray_updates: a keypoint exactly one view sees, whose Kalman keypoint is live, is fused as
     a ray (bearing) measurement, ray_along_std_m [m] along the ray (`limbs.ray_measurements`).
-    Both are off: measured on Balancing (fast, cam01+cam04) the keypoints one view alone has
-    are too often wrong — ray updates cut the missing keypoint-frames 180 → 134 but those
-    they add are 119 mm median, 652 mm p90 from the reference (their reported std 282 mm
-    median, |err|/std p90 2.8, as calibrated as the rest) and the others' p90 grows 137 →
-    140 mm;
+    only within ray_gate_px [px] of the keypoint's predicted projection. Both are off:
+    measured on Balancing (fast) the keypoints one view alone has are too often wrong. Ray
+    updates with cam01+cam04 and the 10 px gate: missing keypoint-frames 180 → 136, those
+    added 103 mm median, 159 p90, 206 max from the reference, reported std 282 mm median
+    (|err|/std p99 1.04), the others unchanged (48.3 → 48.6 mm); without the gate p90 652 mm;
+    with all four views the added ones are 288 mm median (std 274 mm);
     lost_s / reid_s / reid_m: see the module docstring.
     """
 
@@ -112,6 +113,7 @@ class PeopleConfig:
     one_view_recovery: bool = False
     ray_updates: bool = False
     ray_along_std_m: float = 3.0
+    ray_gate_px: float = 10.0
     recovery_prior_age_s: float = 0.5
     recovery: RecoveryParams = field(default_factory=RecoveryParams)
     lost_s: float = 0.5
@@ -535,7 +537,7 @@ class PeoplePipeline:
                 tri, ray = ray_measurements(
                     tri, [self.cameras[v] for v in vs], obs, pred.points, pred.valid,
                     cfg.triangulation.sigma_px, cfg.triangulation.min_confidence,
-                    cfg.ray_along_std_m)
+                    cfg.ray_along_std_m, cfg.ray_gate_px)
                 recovered[pred.track_id] = recovered.get(pred.track_id, ray) | ray
             if g.track_id in recovered:
                 recovered[g.track_id] &= tri.valid

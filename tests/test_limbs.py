@@ -240,3 +240,21 @@ def test_ray_measurement_corrects_across_the_ray_only() -> None:
     both = [Observation(uv[0], conf[0]), Observation(uv[0], conf[0])]
     assert not ray_measurements(tri, [cams[0], cams[0]], both, prior, live, 1.0, 0.05,
                                 3.0)[1].any()
+
+
+def test_ray_measurement_far_from_the_prior_is_gated() -> None:
+    cams = rig()
+    wrist = np.array([0.1, 0.2, 1.1])
+    uv = np.full((2, 18, 2), np.nan)
+    conf = np.zeros((2, 18))
+    uv[0, R_WRIST] = cams[0].project(wrist[None])[0]
+    conf[0, R_WRIST] = 1.0
+    tri = triangulate(cams, uv, conf)
+    obs = [Observation(uv[i], conf[i]) for i in range(2)]
+    live = np.zeros(18, bool)
+    live[R_WRIST] = True
+    prior = np.zeros((18, 3))
+    for shift_m, used in ((0.005, True), (0.2, False)):  # ~1.2 px and ~50 px at 4 m
+        prior[R_WRIST] = wrist + np.array([0.0, 0.0, shift_m])
+        got = ray_measurements(tri, cams, obs, prior, live, 1.0, 0.05, 3.0, gate_px=10.0)[1]
+        assert bool(got[R_WRIST]) is used
