@@ -16,6 +16,11 @@ command reached the arm: total = applied − stamp, broken down into
 - to_controller: zenoh hop + wait for the next control period (up to T);
 - to_arm: decision + zenoh hop + wait for the arm's period.
 
+Memory settings are the daemon's too: the perception process limits glibc's malloc arenas and
+trims its heap every ``live.TRIM_S`` (`hri.pipeline.memory`; done by `run_node` in the process
+mode, and here for the one process of ``--mode threads``, where the arena limit then holds for
+every node's threads).
+
 The perception stage is the cell's (``[perception]`` defaults: the ``people`` tracking stage on
 `perception.evaluate.RunOptions()` defaults, so the backend `hri bench perception` measures).
 Target on these 2-core machines: p99 ≤ 100 ms.
@@ -108,6 +113,7 @@ def _node_process(name: str, cfg: Any, origin: float, port: int, ready: Any, mea
     import threading
 
     from hri.pipeline.live import run_node
+    from hri.pipeline.memory import rss_mib
     from hri.transport.config import loopback_peer
 
     marks: Marks = {k: {} for k in MARKS}
@@ -119,6 +125,9 @@ def _node_process(name: str, cfg: Any, origin: float, port: int, ready: Any, mea
         _attach(b, marks, measuring)
         if b.pace is not None:
             pace.append(b.pace)
+        # started here, not before run_node: the process's first threads are the daemon's
+        # (run_node sets the allocator up before any thread starts)
+        threading.Thread(target=watch, daemon=True).start()
         b.node.wait_ready(20.0)
         ready.put(name)
 
@@ -130,9 +139,8 @@ def _node_process(name: str, cfg: Any, origin: float, port: int, ready: Any, mea
         cpu.append(time.process_time())
         p1 = replace(pace[0]) if pace else None
         stop.set()
-        out.put((name, marks, cpu[1] - cpu[0], p0, p1))
+        out.put((name, marks, cpu[1] - cpu[0], p0, p1, rss_mib()))
 
-    threading.Thread(target=watch, daemon=True).start()
     run_node(name, cfg, stop, origin=origin, transport=loopback_peer(port, cfg.transport.cell),
              on_built=built)
 
@@ -140,7 +148,7 @@ def _node_process(name: str, cfg: Any, origin: float, port: int, ready: Any, mea
 def _run_processes(args: argparse.Namespace) -> dict[str, Any]:
     import multiprocessing as mp
 
-    from hri.pipeline.live import ARM_PHASE
+    from hri.pipeline.live import ARM_PHASE, PERCEPTION_ARENAS, TRIM_S
     from hri.transport.config import free_port, loopback_hub
     from hri.transport.session import Node
 
@@ -186,29 +194,38 @@ def _run_processes(args: argparse.Namespace) -> dict[str, Any]:
                     proc.kill()
     marks: Marks = {k: {} for k in MARKS}
     cpu: dict[str, float] = {}
+    rss: dict[str, float] = {}
     p0 = p1 = None
-    for name, m, cpu_s, a, b in got:
+    for name, m, cpu_s, a, b, rss_end in got:
         for k, v in m.items():
             marks[k].update(v)
         cpu[name] = cpu_s / wall_s
+        rss[name] = round(rss_end, 1)
         if a is not None:
             p0, p1 = a, b
     assert p0 is not None and p1 is not None
     every = cfg.perception.every
-    return _report(args, marks, p1.delivered - p0.delivered,
-                   p1.dropped_stale - p0.dropped_stale, p1.unreadable - p0.unreadable,
-                   wall_s, cpu, 60.0 / every, cfg, ARM_PHASE)
+    report = _report(args, marks, p1.delivered - p0.delivered,
+                     p1.dropped_stale - p0.dropped_stale, p1.unreadable - p0.unreadable,
+                     wall_s, cpu, 60.0 / every, cfg, ARM_PHASE)
+    # set by run_node in the perception process, as in the daemon
+    report["memory"] = {"malloc_arenas": PERCEPTION_ARENAS, "trim_s": TRIM_S,
+                        "rss_end_mib": rss}
+    return report
 
 
 def _run_threads(args: argparse.Namespace) -> dict[str, Any]:
     from hri.pipeline.live import (
         ARM_PHASE,
         HISTORY,
+        PERCEPTION_ARENAS,
+        TRIM_S,
         PaceStats,
         PlayClock,
         paced_recording,
         run_periodic,
     )
+    from hri.pipeline.memory import HeapTrimmer, limit_arenas
     from hri.pipeline.nodes.controller import ControllerNode
     from hri.pipeline.nodes.perception import PerceptionNode, make_detector
     from hri.pipeline.nodes.safety import SafetyNode, safety_params
@@ -216,6 +233,8 @@ def _run_threads(args: argparse.Namespace) -> dict[str, Any]:
     from hri.pipeline.replay import Cell, build_scene
     from hri.pipeline.task import WaypointCycle
 
+    # as run_node does for the perception process, before any thread of this one allocates
+    arenas_limited = limit_arenas(PERCEPTION_ARENAS)
     cfg = bench_config(args)
     scene = build_scene(cfg, None)
     every = max(1, round(scene.source.fps / args.rate_hz))
@@ -251,11 +270,14 @@ def _run_threads(args: argparse.Namespace) -> dict[str, Any]:
         for ready in (perception.wait_ready, safety.wait_ready, ctl.wait_ready, sim.wait_ready):
             ready(10.0)
 
+        trimmer = HeapTrimmer(TRIM_S)
+
         def perceive() -> None:
             clock.origin = time.monotonic()  # play time 0 = now: frames are "captured" now
             for item in paced_recording(scene, clock, every, stop, pace):
                 mark("taken", item.frame.stamp_s)
                 perception.step(item)
+                trimmer.maybe_trim(clock.now())  # the live perception loop's trim
 
         def protect() -> None:
             while not stop.is_set():
@@ -279,9 +301,13 @@ def _run_threads(args: argparse.Namespace) -> dict[str, Any]:
             t.join(10.0)
         ctl.close()
         sim.close()
-    return _report(args, marks, pace1.delivered - pace0.delivered,
-                   pace1.dropped_stale - pace0.dropped_stale, pace1.unreadable - pace0.unreadable,
-                   wall_s, {"all": cpu_s / wall_s}, scene.source.fps / every, cfg, ARM_PHASE)
+    report = _report(args, marks, pace1.delivered - pace0.delivered,
+                     pace1.dropped_stale - pace0.dropped_stale,
+                     pace1.unreadable - pace0.unreadable, wall_s, {"all": cpu_s / wall_s},
+                     scene.source.fps / every, cfg, ARM_PHASE)
+    report["memory"] = {"malloc_arenas": PERCEPTION_ARENAS, "accepted": arenas_limited,
+                        "trim_s": TRIM_S, "trims": trimmer.trims}
+    return report
 
 
 def _report(args: argparse.Namespace, marks: Marks, delivered: int, dropped: int,
