@@ -90,7 +90,8 @@ class PeopleConfig:
     updates with cam01+cam04 and the 10 px gate: missing keypoint-frames 180 → 136, those
     added 103 mm median, 159 p90, 206 max from the reference, reported std 282 mm median
     (|err|/std p99 1.04), the others unchanged (48.3 → 48.6 mm); without the gate p90 652 mm;
-    with all four views the added ones are 288 mm median (std 274 mm);
+    with all four views the added ones were 288 mm median (std 274 mm), so only a person seen
+    in exactly two views gets them;
     lost_s / reid_s / reid_m: see the module docstring.
     """
 
@@ -533,7 +534,8 @@ class PeoplePipeline:
                 tri = reach_plausible(tri, pred)
             if int(tri.valid.sum()) < cfg.min_keypoints:
                 continue
-            if pred is not None and cfg.ray_updates:
+            # with more views, a keypoint only one of them has is most likely wrong
+            if pred is not None and cfg.ray_updates and len(vs) == 2:
                 tri, ray = ray_measurements(
                     tri, [self.cameras[v] for v in vs], obs, pred.points, pred.valid,
                     cfg.triangulation.sigma_px, cfg.triangulation.min_confidence,
