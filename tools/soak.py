@@ -78,6 +78,61 @@ def trend(t_min: np.ndarray, y: np.ndarray) -> dict[str, Any]:
             "beyond_noise": bool(growth > 3.0 * noise and slope > 3.0 * se)}
 
 
+PROC_FIELDS = {"Threads": "threads", "RssAnon": "anon_mib", "RssFile": "file_mib",
+               "RssShmem": "shmem_mib", "VmSize": "vm_mib"}
+
+
+def proc_status(pid: int | str) -> dict[str, float]:
+    """Threads and the resident set's parts [MiB] of a process (``/proc/PID/status``).
+
+    anon: heap, stacks, anonymous maps (what the allocators hold); file: mapped files (code of
+    the shared libraries as it is first run); shmem: shared memory. Empty when unknown.
+    """
+    out: dict[str, float] = {}
+    try:
+        text = Path(f"/proc/{pid}/status").read_text()
+    except OSError:
+        return out
+    for line in text.splitlines():
+        key, _, rest = line.partition(":")
+        if key in PROC_FIELDS:
+            v = float(rest.split()[0])
+            out[PROC_FIELDS[key]] = v if key == "Threads" else round(v / 1024.0, 2)
+    return out
+
+
+def steps(report: dict[str, Any], min_mib: float = 2.0) -> dict[str, list[dict[str, Any]]]:
+    """Per node, the RSS jumps between two samples well above its sample-to-sample noise.
+
+    A step: at least ``min_mib`` and 6 times the node's median absolute change (a trimmed
+    heap's sawtooth is noise, not steps).
+
+    Each: time [s], RSS jump and the change of threads and of the anonymous and file-backed
+    resident memory over the same interval (from ``proc_samples`` where the report has them).
+    """
+    rss, procs = report["rss_samples"], report.get("proc_samples", [])
+    by_t = {p["t_s"]: p for p in procs}
+    out: dict[str, list[dict[str, Any]]] = {}
+    for n in report["nodes"]:
+        found = []
+        pairs = [(a, b) for a, b in zip(rss, rss[1:], strict=False)
+                 if a["t_s"] >= report["window_s"]]  # start-up is not a step
+        changes = [abs(b[n] - a[n]) for a, b in pairs]
+        floor = max(min_mib, 6.0 * float(np.nanmedian(changes))) if changes else min_mib
+        for a, b in pairs:
+            jump = b[n] - a[n]
+            if not jump >= floor:
+                continue  # start-up is not a step
+            item: dict[str, Any] = {"t_s": b["t_s"], "rss_mib": round(jump, 2)}
+            pa, pb = by_t.get(a["t_s"], {}).get(n, {}), by_t.get(b["t_s"], {}).get(n, {})
+            for k in ("threads", "anon_mib", "file_mib", "shmem_mib", "vm_mib"):
+                if k in pa and k in pb:
+                    item[k] = round(pb[k] - pa[k], 2)
+            found.append(item)
+        out[n] = found
+    return out
+
+
 def _pct(values: list[float], q: float) -> float:
     return float(np.percentile(values, q)) if values else math.nan
 
@@ -119,7 +174,7 @@ def main() -> int:
         _finish(saved, None, None)
         args.analyse.write_text(json.dumps(saved, indent=1) + "\n")
         print(json.dumps({k: v for k, v in saved.items()
-                          if k not in ("windows", "rss_samples")}, indent=1))
+                          if k not in ("windows", "rss_samples", "proc_samples")}, indent=1))
         return 0
     os.environ.setdefault("RERUN_ANALYTICS", "0")
     from hri.messages import SpeedCommand
@@ -165,7 +220,7 @@ def main() -> int:
         "python": platform.python_version(), "niceness": os.nice(0),
         "latency_note": "camera stamp -> SpeedCommand received by this observer (play clock); "
                         "the arm applies it within 0.4 T after",
-        "windows": [], "rss_samples": [],
+        "windows": [], "rss_samples": [], "proc_samples": [],
     }
     t0 = time.monotonic()
     end = t0 + 60.0 * args.minutes
@@ -191,12 +246,15 @@ def main() -> int:
                         lost[n] = lost.get(n, 0) + 1
                 if now >= next_sample:
                     sample = {"t_s": round(now - t0, 1)}
+                    procs: dict[str, Any] = {"t_s": sample["t_s"]}
                     for n, child in sup.children.items():
                         pid = child.pid
                         mib = rss_mib(pid) if pid is not None else math.nan
                         sample[n] = round(mib, 2)
                         rss_window[n].append(mib)
+                        procs[n] = proc_status(pid) if pid is not None else {}
                     report["rss_samples"].append(sample)
+                    report["proc_samples"].append(procs)
                     next_sample += args.sample_s
                 if now >= next_window:
                     with lock:
@@ -231,7 +289,8 @@ def main() -> int:
     text = json.dumps(report, indent=1)
     if args.json is not None:
         args.json.write_text(text + "\n")
-    print(json.dumps({k: v for k, v in report.items() if k not in ("windows", "rss_samples")},
+    print(json.dumps({k: v for k, v in report.items()
+                      if k not in ("windows", "rss_samples", "proc_samples")},
                      indent=1))
     return 0 if sup.failed is None else 1
 
@@ -434,6 +493,12 @@ def _finish(report: dict[str, Any], sup: Any, sub: Any) -> None:
     report["rss_trend_second_half_mib"] = {n: trend(t[half], rss[n][half]) for n in nodes}
     report["rss_growing"] = [n for n in nodes
                              if report["rss_trend_second_half_mib"][n]["beyond_noise"]]
+    report["rss_steps"] = steps(report)
+    procs = report.get("proc_samples", [])
+    if procs:
+        first, last = procs[0], procs[-1]
+        report["proc_first_last"] = {n: {"first": first.get(n, {}), "last": last.get(n, {})}
+                                     for n in nodes}
     steady = windows[WARMUP_WINDOWS:] or windows
     tw = np.array([w["t_end_s"] / 60.0 for w in steady])
     p99 = np.array([w["latency_ms"]["p99"] for w in steady], dtype=float)
