@@ -33,6 +33,28 @@ settings (`hri.pipeline.memory`; 0 = off, default: what the live node uses), so 
 allocator's share of the growth is measured apart from the live heap's:
 
     nice -n 10 .venv/bin/python tools/soak.py --in-process 4000 --arenas 0 --trim-s 0
+
+``--node controller|simulation`` steps that node's objects instead (FRAMES are then control
+periods, 180 000 = 30 min of the daemon), as `live.run_node` builds them: the controller on
+the recording's ground-truth hitboxes at the perception rate and a synthetic arm, the
+simulation on a repeating full/half/brake command schedule. Each report has second-half
+trends (per 1000 frames or periods) of RSS, the traced heap and the count of gc-tracked
+objects. Measured (180 000 periods): the controller grew 1.2 MiB until period ~108 000 (its
+10 Hz latency window, a ``deque(maxlen=10 000)``, filling: the soak's controller slope) and
+is flat after 36 000 with `hri.pipeline.window.SampleWindow`; the simulation is flat after
+~54 000 (+0.007 MiB over the second half: two pages).
+
+Live, each sample also records per node its thread count and the resident set's parts
+(anonymous, file-backed, shared: ``proc_samples``); ``rss_steps`` lists each RSS step well
+above the node's sample-to-sample noise with the change of those parts over it. The one-off
+step of 16-32 MiB that the 30-minute soak saw in perception, safety and controller (at 590 s;
+not in the simulation) is shared memory, not heap: zenoh 1.x's implicit shared-memory transport
+(on by default: ``transport/shared_memory``, pool 16 MiB, mode lazy) creates a publisher's pool
+the first time it sends a message of 3072 B or more to a local peer, and every subscriber
+maps it. One person's skeleton set (2.5 KiB) and hitbox set (2.6 KiB) stay below that; the
+first frame with a second track (4.9 / 5.2 KiB) creates perception's pool (perception +16,
+safety +16), then safety's (safety +16, controller +16). Each pool is made once and keeps its
+size (``shmem_mib`` in ``proc_samples``): bounded, and the same pages in every process.
 """
 
 from __future__ import annotations
