@@ -31,6 +31,7 @@ def test_a_window_holds_the_newest_samples_in_order(xs: list[float], cap: int) -
     assert len(w) == len(kept) and w.appended == len(xs)
     assert list(w) == kept
     assert w.values().tolist() == kept
+    assert np.asarray(w).tolist() == kept and bool(w) == bool(kept)
     for i in range(-len(kept), len(kept)):
         assert w[i] == kept[i]
 

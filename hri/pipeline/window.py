@@ -12,6 +12,7 @@ so the series costs the same memory at its first sample as at its millionth.
 from __future__ import annotations
 
 from collections.abc import Iterator
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -23,7 +24,7 @@ class SampleWindow:
     """Float samples in arrival order: all of them (capacity None) or the newest ``capacity``.
 
     ``append(x)``, ``len()``, iteration (oldest first), ``w[i]`` (negative i from the newest)
-    and ``values()`` (a copy, (n,)) work as on a list.
+    and ``values()`` (a copy, (n,)) work as on a list; numpy functions take it as an array.
     """
 
     def __init__(self, capacity: int | None = None) -> None:
@@ -63,6 +64,10 @@ class SampleWindow:
             return self._ring[: self._count].copy()
         k = self._count % cap
         return np.concatenate([self._ring[k:], self._ring[:k]])
+
+    def __array__(self, dtype: Any = None, copy: bool | None = None) -> NDArray[Any]:
+        v = self.values()
+        return v if dtype is None else v.astype(dtype)
 
     def __iter__(self) -> Iterator[float]:
         return iter(self.values().tolist())
