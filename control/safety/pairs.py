@@ -194,8 +194,10 @@ class PreparedHitboxes:
     with the links gives every dot product of the closest-point problem and of the closing
     speeds); p0_d2: (H,) p0·d2; ee: (H,) |d2|² (1 for a point); inv_ee: (H,) 1/ee; p0_v,
     d2_v: (2, H) p0·v and d2·v for the end velocities v0, v1; s01: (H,) fastest end speed;
-    lower: (H,) s01 − sigma (`closing_speed`); radius, sigma, contact, margin: (H,); accel:
-    (H,) a_h [m/s²] (0 where unmeasured: the ISO speed is the cap then); measured: (H,) bool;
+    sigma_or_inf: (H,) sigma, +inf where unmeasured; cap_near, cap_far: (H,) the closing-speed
+    cap at near and far gaps (`closing_speed`: the ISO speed, +inf where shown faster);
+    radius, sigma, contact, margin: (H,); accel: (H,) a_h [m/s²] (0 where unmeasured: the ISO
+    speed is the cap then); measured: (H,) bool;
     for the three pieces of S_h stacked (cap, zero, accel), (3, 1, H): beta (0, 0, a_h/2 — 0
     where unmeasured), and c2 = 1/(2a_s) + β/a_s², four_c2 = 4·c2, inv_2c2 = 1/(2·c2),
     two_beta_over_as = 2β/a_s.
@@ -215,7 +217,9 @@ class PreparedHitboxes:
     p0_v: FloatArray
     d2_v: FloatArray
     s01: FloatArray
-    lower: FloatArray
+    sigma_or_inf: FloatArray
+    cap_near: FloatArray
+    cap_far: FloatArray
     radius: FloatArray
     sigma: FloatArray
     measured: NDArray[np.bool_]
@@ -245,6 +249,7 @@ def prepare(hb: HitboxArrays, params: SafetyParams, n_links: int = 0) -> Prepare
     ee_safe = np.where(ee > 1e-18, ee, 1.0)
     measured = np.asarray(hb.measured, dtype=bool)
     s01 = np.maximum(np.linalg.norm(hb.v0, axis=1), np.linalg.norm(hb.v1, axis=1))
+    lower = s01 - hb.speed_sigma  # how fast the hitbox is shown to move at least
     beta = np.zeros((3, 1, len(hb)))
     beta[2, 0] = np.where(measured, 0.5 * regions.human_accels[reg], 0.0)
     c2 = beta / (a_s * a_s) + 0.5 / a_s
@@ -262,7 +267,11 @@ def prepare(hb: HitboxArrays, params: SafetyParams, n_links: int = 0) -> Prepare
         inv_ee=wide(1.0 / ee_safe),
         p0_v=wide(np.stack([np.einsum("hk,hk->h", hb.p0, v) for v in (hb.v0, hb.v1)])),
         d2_v=wide(np.stack([np.einsum("hk,hk->h", d2, v) for v in (hb.v0, hb.v1)])),
-        s01=wide(s01), lower=wide(s01 - hb.speed_sigma),
+        s01=wide(s01), sigma_or_inf=wide(np.where(measured, hb.speed_sigma, np.inf)),
+        cap_near=wide(np.where(measured & (lower > ISO13855_NEAR_SPEED), np.inf,
+                               ISO13855_NEAR_SPEED)),
+        cap_far=wide(np.where(measured & (lower > ISO13855_FAR_SPEED), np.inf,
+                              ISO13855_FAR_SPEED)),
         radius=np.asarray(hb.radius, dtype=np.float64), sigma=wide(hb.speed_sigma),
         measured=wide(measured), contact=wide(regions.contact_speeds[reg]),
         margin=wide(params.margin + regions.clearances[reg]), accel=wide(2.0 * beta[2, 0]),
@@ -338,13 +347,14 @@ def fast_link_limits(link_segments: FloatArray, link_radii: FloatArray, prep: Pr
     # end speed is taken, as the reference does where |diff| is 0.
     nv = ((G[:n, 2 * H:].reshape(n, 2, H) - prep.p0_v) + s[:, None] * G[n:, 2 * H:].reshape(
         n, 2, H) - t[:, None] * prep.d2_v).max(axis=1)
-    v_meas = np.where(has_n, nv / np.maximum(dist, _NORMAL_MIN), prep.s01) + prep.sigma
+    # + k·sigma, or +inf for an unmeasured hitbox (its cap below is then the ISO speed)
+    v_meas = np.where(has_n, nv / np.maximum(dist, _NORMAL_MIN), prep.s01) + prep.sigma_or_inf
     gap = dist - (link_radii[:, None] + prep.radius)
-    iso = np.where(gap <= _ISO_NEAR_DISTANCE, _ISO_NEAR_SPEED, _ISO_FAR_SPEED)
-    # `closing_speed`: a measured bound above the ISO speed only where the person is shown
-    # faster than it (fastest end speed − k·sigma > ISO)
-    v_n = np.where(prep.measured & (prep.lower > iso), v_meas,
-                   np.where(prep.measured, np.minimum(v_meas, iso), iso))
+    near = gap <= _ISO_NEAR_DISTANCE
+    iso = np.where(near, _ISO_NEAR_SPEED, _ISO_FAR_SPEED)
+    # `closing_speed` in one step: min(v_meas, cap), cap = the ISO speed unless the hitbox is
+    # measured and shown faster than it (fastest end speed − k·sigma > ISO), then +inf
+    v_n = np.minimum(v_meas, np.where(near, prep.cap_near, prep.cap_far))
     v_cap = np.maximum(iso, v_n)
     # The person may accelerate for T_r and the braking stretch: `contact_link_speed`.
     v_c = np.maximum(np.maximum(prep.contact - v_cap,
