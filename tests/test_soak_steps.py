@@ -1,4 +1,4 @@
-"""tools/soak.py's step finder (synthetic reports) and its /proc reader (trend: test_pipeline_soak)."""
+"""tools/soak.py: the step finder (synthetic reports) and the /proc reader."""
 
 from __future__ import annotations
 
