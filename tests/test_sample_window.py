@@ -117,3 +117,31 @@ def test_the_live_controllers_series_do_not_grow_while_their_window_fills() -> N
         before.filter_traces(own), "filename"))
     # two deques would hold 2 x 800 x (24 + 8) B = 50 KiB more by now
     assert grown < 8 * 1024
+
+
+def test_the_live_safety_nodes_series_do_not_grow_while_their_window_fills() -> None:
+    from hri.messages import SkeletonSet
+    from hri.pipeline.nodes import safety as safety_module
+    from hri.pipeline.nodes.safety import SafetyNode
+
+    cfg = SafetyConfig(map_every=10_000)  # no heat-map in the loop: only the series
+    history = 300
+    node = SafetyNode(cfg, safety_params(cfg, 0.01), get_robot("panda"), history=history)
+    node.process(SkeletonSet(stamp_s=1.0, frame_index=0, skeletons=(_person(1.0),), seq=0))
+    tracemalloc.start()
+    try:
+        before = tracemalloc.take_snapshot()
+        for k in range(1, history):
+            stamp = 1.0 + 0.01 * k
+            node.process(SkeletonSet(stamp_s=stamp, frame_index=k,
+                                     skeletons=(_person(stamp),), seq=k))
+        after = tracemalloc.take_snapshot()
+    finally:
+        tracemalloc.stop()
+    assert len(node.speed_bounds) == len(node.unmeasured_share) == history
+    own = [tracemalloc.Filter(True, safety_module.__file__),
+           tracemalloc.Filter(True, window_module.__file__)]
+    grown = sum(d.size_diff for d in after.filter_traces(own).compare_to(
+        before.filter_traces(own), "filename"))
+    # two deques would hold 2 x 300 x (24 + 8) B = 19 KiB more by now
+    assert grown < 6 * 1024

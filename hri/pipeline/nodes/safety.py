@@ -6,7 +6,6 @@ around the arm) is published at a lower rate for the recorder and for tools.
 
 from __future__ import annotations
 
-import collections
 import dataclasses
 import math
 from collections.abc import Callable
@@ -24,6 +23,7 @@ from control.safety.regions import load_regions
 from hri.messages import HitboxSet, SafetyMap, SkeletonSet, implied_speed_bound
 from hri.pipeline.config import SafetyConfig
 from hri.pipeline.nodes.lockstep import pull
+from hri.pipeline.window import SampleWindow
 from hri.transport.keys import Topic
 from hri.transport.session import Node, TypedPublisher, TypedSubscriber
 
@@ -99,9 +99,10 @@ class SafetyNode:
         self._hold_stamp = -math.inf
         self.grid = MapGrid.around(robot, cfg.map_voxel_m)
         self.processed = 0
-        self.speed_bounds: collections.deque[float] = collections.deque(maxlen=history)
+        # SampleWindow: a live node's window takes its memory at once (a deque grows until full)
+        self.speed_bounds = SampleWindow(history)
         """Per set: the fastest measured hitbox's speed bound max(|v0|, |v1|) + k·sigma [m/s]."""
-        self.unmeasured_share: collections.deque[float] = collections.deque(maxlen=history)
+        self.unmeasured_share = SampleWindow(history)
         """Per set: the share of hitboxes without measured endpoints (ISO speed, grown radius)."""
         self.on_processed: Callable[[float], None] | None = None
         """Called with the perception stamp once a set's hitboxes are published."""
