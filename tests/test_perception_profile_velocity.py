@@ -150,3 +150,18 @@ def test_the_suite_adds_the_replayed_frames_velocity_error_and_reports_its_bound
     assert o.skeletons[0].velocity_covariance is None
     with pytest.raises(ConfigError, match="velocity_model 'x'"):
         PerceptionParams(profile=prof, velocity_model="x")  # type: ignore[arg-type]
+
+
+def test_the_committed_profile_was_measured_with_todays_fast_perception() -> None:
+    """The safety node calibrates with the committed profile and the suite measures with it:
+    both are only right for the perception configuration the profile was measured with."""
+    from control.scenarios.perception_profile import load_profile
+    from perception.evaluate import people_config_digest
+    from perception.people import PROFILES
+
+    prof = load_profile()
+    recorded = prof.provenance.get("eval_config", {}).get("people_config_sha256")
+    assert recorded == people_config_digest(PROFILES["fast"]), (
+        "perception's fast PeopleConfig changed since control/scenarios/perception_profile.json "
+        "was measured: regenerate it with `.venv/bin/python tools/perception_profile.py`")
+    assert prof.has_velocity
