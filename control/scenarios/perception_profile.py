@@ -160,6 +160,31 @@ def calibrate(norm: FloatArray, std: FloatArray, mode: UncertaintyMode, coverage
     return float(floors[best]), float(FACTOR_GRID[best])
 
 
+def _calibrate_keypoints(norm: FloatArray, std: FloatArray, mode: UncertaintyMode,
+                         coverage: float) -> tuple[FloatArray, FloatArray, FloatArray,
+                                                   list[float | None], list[float | None]]:
+    """Calibrate every keypoint's bounds from its error norms and reported stds (F, 18).
+
+    Returns the coverage quantile (the bound where a frame reports no std), floor, factor
+    (18,) and, per keypoint, the covered fraction and mean bound over its measured frames
+    (None if never measured).
+    """
+    bound = np.array([float(np.nanquantile(norm[:, k], coverage))
+                      if np.isfinite(norm[:, k]).any() else 0.0 for k in range(N_KEYPOINTS)])
+    fits = [calibrate(norm[:, k], std[:, k], mode, coverage) for k in range(N_KEYPOINTS)]
+    floor = np.array([f for f, _ in fits])
+    factor = np.array([c for _, c in fits])
+    per_frame = calibrated_bounds(std, floor, factor, bound)
+    covered: list[float | None] = []
+    mean_bound: list[float | None] = []
+    for k in range(N_KEYPOINTS):
+        seen = np.isfinite(norm[:, k])
+        covered.append(float(np.mean(norm[seen, k] <= per_frame[seen, k] + 1e-12))
+                       if seen.any() else None)
+        mean_bound.append(float(np.mean(per_frame[seen, k])) if seen.any() else None)
+    return bound, floor, factor, covered, mean_bound
+
+
 def _lognormal_sigma(p50: float, p99: float) -> float:
     return max(math.log(max(p99, p50) / p50), 0.0) / Z99
 
@@ -205,20 +230,8 @@ def build_profile(eval_result: Mapping[str, Any], e2e_result: Mapping[str, Any] 
         with np.errstate(invalid="ignore"):
             err = err - np.nanmean(err, axis=0, keepdims=True)
     norm = np.linalg.norm(err, axis=2)
-    bound = np.array([float(np.nanquantile(norm[:, k], coverage))
-                      if np.isfinite(norm[:, k]).any() else 0.0 for k in range(N_KEYPOINTS)])
-    fits = [calibrate(norm[:, k], std[:, k], uncertainty, coverage) for k in range(N_KEYPOINTS)]
-    floor = np.array([f for f, _ in fits])
-    factor = np.array([c for _, c in fits])
-    per_frame = floor[None, :] + factor[None, :] * np.where(np.isfinite(std), std, 0.0)
-    # where a frame has an error but no std (not in the eval's output) the global bound holds
-    per_frame = np.where(np.isfinite(std) | (factor[None, :] == 0.0), per_frame, bound[None, :])
-    with np.errstate(invalid="ignore"):
-        covered = [float(np.mean(norm[np.isfinite(norm[:, k]), k]
-                                 <= per_frame[np.isfinite(norm[:, k]), k] + 1e-12))
-                   if np.isfinite(norm[:, k]).any() else None for k in range(N_KEYPOINTS)]
-        mean_bound = [float(np.mean(per_frame[np.isfinite(norm[:, k]), k]))
-                      if np.isfinite(norm[:, k]).any() else None for k in range(N_KEYPOINTS)]
+    bound, floor, factor, covered, mean_bound = _calibrate_keypoints(norm, std, uncertainty,
+                                                                     coverage)
     velocity = _velocity_section(eval_result, norm, uncertainty, coverage)
     frames_total = int(eval_result.get("frames", err.shape[0]))
     latency: dict[str, Any]
@@ -328,19 +341,8 @@ def _velocity_section(eval_result: Mapping[str, Any], pos_norm: FloatArray,
     verr = np.where(measured[:, :, None], verr, np.nan)
     vstd = np.where(measured, vstd, np.nan)
     vnorm = np.linalg.norm(verr, axis=2)
-    bound = np.array([float(np.nanquantile(vnorm[:, k], coverage))
-                      if np.isfinite(vnorm[:, k]).any() else 0.0 for k in range(N_KEYPOINTS)])
-    fits = [calibrate(vnorm[:, k], vstd[:, k], uncertainty, coverage)
-            for k in range(N_KEYPOINTS)]
-    floor = np.array([f for f, _ in fits])
-    factor = np.array([c for _, c in fits])
-    per_frame = calibrated_bounds(vstd, floor, factor, bound)
-    with np.errstate(invalid="ignore"):
-        covered = [float(np.mean(vnorm[np.isfinite(vnorm[:, k]), k]
-                                 <= per_frame[np.isfinite(vnorm[:, k]), k] + 1e-12))
-                   if np.isfinite(vnorm[:, k]).any() else None for k in range(N_KEYPOINTS)]
-        mean_bound = [float(np.mean(per_frame[np.isfinite(vnorm[:, k]), k]))
-                      if np.isfinite(vnorm[:, k]).any() else None for k in range(N_KEYPOINTS)]
+    bound, floor, factor, covered, mean_bound = _calibrate_keypoints(vnorm, vstd, uncertainty,
+                                                                     coverage)
     return {
         "bound_mps": [round(float(b), 4) for b in bound],
         "uncertainty": {
