@@ -196,7 +196,7 @@ class PreparedHitboxes:
     d2_v: (2, H) p0·v and d2·v for the end velocities v0, v1; s01: (H,) fastest end speed;
     sigma_or_inf: (H,) sigma, +inf where unmeasured; cap_near, cap_far: (H,) the closing-speed
     cap at near and far gaps (`closing_speed`: the ISO speed, +inf where shown faster);
-    radius, sigma, contact, margin: (H,); accel: (H,) a_h [m/s²] (0 where unmeasured: the ISO
+    radius, contact, margin: (H,); accel: (H,) a_h [m/s²] (0 where unmeasured: the ISO
     speed is the cap then); measured: (H,) bool;
     for the three pieces of S_h stacked (cap, zero, accel), (3, 1, H): beta (0, 0, a_h/2 — 0
     where unmeasured), and c2 = 1/(2a_s) + β/a_s², four_c2 = 4·c2, inv_2c2 = 1/(2·c2),
@@ -221,7 +221,6 @@ class PreparedHitboxes:
     cap_near: FloatArray
     cap_far: FloatArray
     radius: FloatArray
-    sigma: FloatArray
     measured: NDArray[np.bool_]
     contact: FloatArray
     margin: FloatArray
@@ -272,7 +271,7 @@ def prepare(hb: HitboxArrays, params: SafetyParams, n_links: int = 0) -> Prepare
                                ISO13855_NEAR_SPEED)),
         cap_far=wide(np.where(measured & (lower > ISO13855_FAR_SPEED), np.inf,
                               ISO13855_FAR_SPEED)),
-        radius=np.asarray(hb.radius, dtype=np.float64), sigma=wide(hb.speed_sigma),
+        radius=np.asarray(hb.radius, dtype=np.float64),
         measured=wide(measured), contact=wide(regions.contact_speeds[reg]),
         margin=wide(params.margin + regions.clearances[reg]), accel=wide(2.0 * beta[2, 0]),
         beta=beta, c2=c2, four_c2=wide(4.0 * c2, pieces=True), inv_2c2=wide(0.5 / c2, pieces=True),
