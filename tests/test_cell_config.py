@@ -51,6 +51,8 @@ def test_sample_cell_toml_is_valid_and_matches_the_demo_defaults() -> None:
                                                "must be > 0.0"),
     ({"safety": {"speed": 1}}, "[safety] has unknown keys ['speed']"),
     ({"safety": {"velocity_sigma": -0.1}}, "[safety].velocity_sigma is -0.1; it must be >= 0.0"),
+    ({"safety": {"uncertainty": "guess"}}, "[safety].uncertainty is 'guess'; accepted: "
+                                           "'profile'"),
     ({"controller": {"period_s": 0.0105}}, "[controller].period_s 0.0105 is not k x 2 x "
                                            "physics_step_s"),
     ({"controller": {"period_s": "fast"}}, "[controller].period_s is 'fast'; a finite number "
