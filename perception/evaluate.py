@@ -15,10 +15,10 @@ import argparse
 import hashlib
 import time
 import warnings
-from collections.abc import Callable
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 
@@ -27,7 +27,7 @@ from hri.messages import KEYPOINT_NAMES, Skeleton3D
 from perception.people import PROFILES, SCHEDULES, STAGES, PeopleConfig, PeoplePipeline
 from perception.pose.backend import BACKENDS, PRECISIONS, BackendName, Precision, make_backend
 from perception.pose.estimator import InputSize, PoseEstimator
-from perception.recording import TRC_TO_COCO18, Recording, open_recording
+from perception.recording import TRC_TO_COCO18, Recording, RigFrame, open_recording
 
 EVAL_JOINTS: tuple[str, ...] = (
     "r_shoulder", "l_shoulder", "r_elbow", "l_elbow", "r_wrist", "l_wrist",
@@ -65,24 +65,79 @@ def make_estimators(options: RunOptions) -> list[PoseEstimator]:
     return [make_estimator(options) for _ in range(options.workers)]
 
 
+@dataclass(frozen=True)
+class PlayedFrame:
+    """One frame handed to the pipeline and how it is scored.
+
+    frame: the images and play stamp; row: the reference row it shows (its recorded index +
+    `REFERENCE_FRAME_OFFSET`); direction: +1 played forwards, −1 backwards (a bounce loop: the
+    person's true velocity is the reference's, negated); scored: False for frames that are
+    stepped but not scored (e.g. just after a loop reverses the recorded motion).
+    """
+
+    frame: RigFrame
+    row: int
+    direction: int = 1
+    scored: bool = True
+
+
+SubjectPolicy = Literal["pipeline", "nearest"]
+
+
+def _nearest(skeletons: Sequence[Skeleton3D], ref_joints: np.ndarray, kp_idx: list[int]
+             ) -> Skeleton3D | None:
+    """Return the skeleton whose valid eval joints lie closest (median) to the reference, if any."""
+    best, best_d = None, np.inf
+    for s in skeletons:
+        ok = np.asarray(s.valid)[kp_idx] & np.all(np.isfinite(ref_joints), axis=1)
+        if not ok.any():
+            continue
+        d = float(np.median(np.linalg.norm(np.asarray(s.keypoints)[kp_idx][ok]
+                                           - ref_joints[ok], axis=1)))
+        if d < best_d:
+            best, best_d = s, d
+    return best
+
+
+def recorded_frames(rec: Recording, start: int = 0, stop: int | None = None
+                    ) -> Iterator[PlayedFrame]:
+    """Yield the recording's frames [start, stop) once, forwards, every one scored."""
+    for frame in rec.frames(start=start, stop=stop):
+        yield PlayedFrame(frame, frame.frame_index + REFERENCE_FRAME_OFFSET)
+
+
+def check_reference(rec: Recording) -> None:
+    """Refuse a recording whose reference skeleton lacks a joint the eval scores."""
+    names, _ = rec.reference_world()
+    missing = [t for t, c in TRC_TO_COCO18.items() if c in EVAL_JOINTS and t not in names]
+    if missing:
+        raise InputDataError(f"reference skeleton lacks marker(s) {missing}; it has {names}")
+
+
 def evaluate(recording: str | Path, views: tuple[str, ...] | None, options: RunOptions, *,
              start: int = 0, stop: int | None = None,
              clock: Callable[[], float] = time.perf_counter,
              progress: Callable[[int], None] | None = None) -> dict[str, Any]:
     """Run the pipeline over frames [start, stop) and score the subject (JSON-ready dict)."""
     rec = open_recording(recording, views=views)
-    names, ref = rec.reference_world()
-    missing = [t for t, c in TRC_TO_COCO18.items() if c in EVAL_JOINTS and t not in names]
-    if missing:
-        raise InputDataError(f"reference skeleton lacks marker(s) {missing}; it has {names}")
+    check_reference(rec)
     with PeoplePipeline(rec.rig, make_estimators(options), options.config, clock=clock) as pipe:
-        return _score(rec, pipe, options, start, stop, clock, progress)
+        return score(rec, pipe, options, recorded_frames(rec, start, stop), clock, progress)
 
 
-def _score(rec: Recording, pipe: PeoplePipeline, options: RunOptions, start: int,
-           stop: int | None, clock: Callable[[], float],
-           progress: Callable[[int], None] | None) -> dict[str, Any]:
-    """Step the pipeline over the frames and score its subject against the reference."""
+def score(rec: Recording, pipe: PeoplePipeline, options: RunOptions,
+          played: Iterable[PlayedFrame], clock: Callable[[], float] = time.perf_counter,
+          progress: Callable[[int], None] | None = None,
+          subject: SubjectPolicy = "pipeline") -> dict[str, Any]:
+    """Step the pipeline over the played frames and score its subject against the reference.
+
+    subject: which skeleton is scored — ``pipeline``: the pipeline's own subject track
+    (`PeopleResult.subject_id`); ``nearest``: the published skeleton closest to the reference
+    (median joint distance), whatever its track: what a safety rule sees of the person, since
+    it treats every skeleton alike. The reference velocity of a frame is the recording's
+    central difference at its row times the frame's direction. ``frames`` counts every frame
+    stepped; ``scored_frames`` those eligible for scoring.
+    """
     names, ref = rec.reference_world()
     coco_to_trc = {c: t for t, c in TRC_TO_COCO18.items()}
     kp_idx = [KEYPOINT_NAMES.index(j) for j in EVAL_JOINTS]
@@ -101,7 +156,9 @@ def _score(rec: Recording, pipe: PeoplePipeline, options: RunOptions, start: int
     max_people = 0
     stage_samples: dict[str, list[float]] = {s: [] for s in STAGES}
     step_s: list[float] = []
-    for frame in rec.frames(start=start, stop=stop):
+    eligible = 0
+    for played_frame in played:
+        frame = played_frame.frame
         t0 = clock()
         res = pipe.step(frame)
         step_s.append(clock() - t0)
@@ -116,8 +173,13 @@ def _score(rec: Recording, pipe: PeoplePipeline, options: RunOptions, start: int
         max_people = max(max_people, len(res.skeletons.skeletons))
         subj: Skeleton3D | None = next(
             (s for s in res.skeletons.skeletons if s.track_id == res.subject_id), None)
-        row = frame.frame_index + REFERENCE_FRAME_OFFSET
-        if subj is None or not 0 <= row < len(ref):
+        if subject == "nearest" and 0 <= played_frame.row < len(ref):
+            subj = _nearest(res.skeletons.skeletons, ref[played_frame.row, ref_idx], kp_idx)
+        row = played_frame.row
+        if not played_frame.scored or not 0 <= row < len(ref):
+            continue
+        eligible += 1
+        if subj is None:
             continue
         valid = subj.valid[kp_idx]
         if not valid.any():
@@ -134,7 +196,7 @@ def _score(rec: Recording, pipe: PeoplePipeline, options: RunOptions, start: int
         # The pipeline's own uncertainty of each scored joint in this frame: sqrt of the
         # largest eigenvalue of its reported covariance (what the hitboxes inflate by).
         stds.append(np.where(scored, _largest_std(subj.covariance, kp_idx), np.nan))
-        vref = ref_vel[row, ref_idx]
+        vref = played_frame.direction * ref_vel[row, ref_idx]
         vscored = valid & np.all(np.isfinite(vref), axis=1)
         vdeltas.append(np.where(vscored[:, None], subj.velocity[kp_idx] - vref, np.nan))
         vstds.append(np.where(vscored, _largest_std(subj.velocity_covariance, kp_idx), np.nan))
@@ -159,6 +221,7 @@ def _score(rec: Recording, pipe: PeoplePipeline, options: RunOptions, start: int
         "recording": str(rec.info.path),
         "views": list(rec.views),
         "frames": frames,
+        "scored_frames": eligible,
         "subject_found_frames": len(errors),
         "wrong_person_frames": wrong_person,
         "id_switches": switches,
@@ -337,7 +400,7 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     result["targets"] = {
         "mpjpe_median_mm": target,
         "mpjpe_met": None if target is None or m is None else bool(m <= target),
-        "subject_every_frame": result["subject_found_frames"] == result["frames"],
+        "subject_every_frame": result["subject_found_frames"] == result["scored_frames"],
         "zero_id_switches": result["id_switches"] == 0,
         "bystander_never_subject": result["wrong_person_frames"] == 0,
     }

@@ -119,16 +119,17 @@ def test_bad_calibrations_are_refused_by_name() -> None:
 
 def test_the_safety_node_applies_the_committed_profiles_calibration() -> None:
     """`[safety].uncertainty = "profile"` (the default): a received skeleton's hitboxes
-    inflate by the profile's calibrated bounds — those the safety suite reports."""
+    inflate by the cell profile's calibrated bounds (`[safety].profile`, default the demo
+    cell's) — the kind the safety suite reports."""
     from control.robots import get_robot
     from control.scenarios.perception_profile import load_profile
     from hri.messages import SkeletonSet
     from hri.pipeline.config import from_mapping
     from hri.pipeline.nodes.safety import SafetyNode, safety_params
 
-    prof = load_profile()
     cfg = from_mapping({"safety": {"keypoint_hold": False}})
     assert cfg.safety.uncertainty == "profile"
+    prof = load_profile(cfg.safety.profile)
     node = SafetyNode(cfg.safety, safety_params(cfg.safety, 0.01), get_robot("panda"))
     std_p, std_v = np.full(18, 0.03), np.full(18, 0.5)
     sk = _skeleton(std_p, std_v)

@@ -263,12 +263,17 @@ def build_profile(eval_result: Mapping[str, Any], e2e_result: Mapping[str, Any] 
                    "rate_hz": 30.0}
     latency |= {"p50_s": p50, "p99_s": p99, "log_sigma": _lognormal_sigma(p50, p99),
                 "min_s": 0.5 * p50, "max_s": 1.0}
-    miss = max(miss, 1.0 - int(eval_result.get("subject_found_frames", frames_total))
-               / max(frames_total, 1))
+    scored_total = int(eval_result.get("scored_frames", frames_total))
+    miss = max(miss, 1.0 - int(eval_result.get("subject_found_frames", scored_total))
+               / max(scored_total, 1))
+    cell = eval_result.get("cell")
+    # a cell's eval (`hri eval cell`) samples at the cell's perception rate
+    sample_rate = (float(cell["sample_rate_hz"]) if isinstance(cell, Mapping)
+                   and "sample_rate_hz" in cell else SOURCE_RATE_HZ)
     return {
         "schema": SCHEMA,
         "provenance": dict(provenance),
-        "source_rate_hz": SOURCE_RATE_HZ,
+        "source_rate_hz": sample_rate,
         "run_s": run_s,
         "coverage": coverage,
         "bias_removed": remove_bias,

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import logging
 from pathlib import Path
 
 
@@ -39,12 +40,22 @@ def run(args: argparse.Namespace) -> int:
         nodes.append("recorder")
         extra["recorder"] = ["--rerun", str(args.rerun)]
     if args.check:
+        from hri.pipeline.nodes.safety import profile_mismatch
+
+        warning = profile_mismatch(cfg)
+        if warning is not None:
+            print(f"warning: {warning}")
         print(f"{args.config}: valid; nodes {', '.join(nodes)}; source {cfg.source.kind} "
               f"{cfg.source.path if cfg.source.kind == 'recording' else cfg.source.devices}; "
               f"zenoh {cfg.transport.mode} listen {list(cfg.transport.listen)} connect "
               f"{list(cfg.transport.connect)}")
         return 0
     setup_json_logging()
+    from hri.pipeline.nodes.safety import profile_mismatch
+
+    warning = profile_mismatch(cfg)
+    if warning is not None:
+        logging.getLogger("hri.run").warning("%s", warning)
     stop = threading.Event()
     install_stop_handlers(stop)
     sup = Supervisor(cfg, args.config.resolve(), nodes=nodes,

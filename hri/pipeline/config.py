@@ -20,6 +20,8 @@ from hri.transport.config import TransportConfig, from_table
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_RECORDING = REPO_ROOT / "datasets" / "pose2sim_balancing"
+DEFAULT_CELL_PROFILE = REPO_ROOT / "configs" / "demo-cell-perception-profile.json"
+"""The demo cell's measured perception profile (`hri eval cell`, `tools/perception_profile.py`)."""
 
 SourceKind = Literal["recording", "cameras"]
 LoopMode = Literal["none", "restart", "bounce"]
@@ -183,12 +185,18 @@ class SafetyConfig:
 
     uncertainty: how each received keypoint's reported covariances become the bounds the
     hitboxes inflate by (`control.safety.calibration`): ``profile`` (default) calibrates them
-    with the committed perception profile (`control/scenarios/perception_profile.json`, made by
-    `tools/perception_profile.py` from `hri eval perception`: per keypoint floor + factor ·
-    reported std covering 95 % of the measured position and velocity errors) — the bounds the
-    safety suite measures the rules with; ``reported``: k · the reported position std and
-    velocity_sigma for every velocity (no calibration). Regenerate the profile when the
-    perception configuration changes.
+    with the perception profile ``profile`` (made by `tools/perception_profile.py`: per
+    keypoint floor + factor · reported std covering 95 % of the measured position and velocity
+    errors; the safety suite measures the rules with such bounds); ``reported``: k · the
+    reported position std and velocity_sigma for every velocity (no calibration).
+
+    profile: the perception profile JSON ``profile`` calibrates with (a path, relative to the
+    ``cell.toml``), measured for THIS cell's perception settings: the bounds are only as good
+    as the errors they were calibrated on. `hri eval cell --config cell.toml --json E`, then
+    `tools/perception_profile.py --eval E --out P`. Default: the demo cell's
+    (``configs/demo-cell-perception-profile.json``). A profile measured for other perception
+    settings (its recorded ``people_config_sha256`` differs from the cell's) is reported by
+    `hri run --check` and the safety node's log.
 
     velocity_sigma: std [m/s] of a perceived keypoint's velocity error, per axis, where no
     calibrated velocity bound exists (``reported``, or a profile without velocities); the
@@ -210,6 +218,7 @@ class SafetyConfig:
     velocity_sigma: float = 0.6
     keypoint_hold: bool = True
     uncertainty: UncertaintySource = "profile"
+    profile: Path = DEFAULT_CELL_PROFILE
 
 
 @dataclass(frozen=True)
@@ -362,7 +371,7 @@ def _perception(t: Mapping[str, Any]) -> PerceptionConfig:
                                     low=1.0, high=20.0))
 
 
-def _safety(t: Mapping[str, Any]) -> SafetyConfig:
+def _safety(t: Mapping[str, Any], base: Path) -> SafetyConfig:
     w = "[safety]"
     d = SafetyConfig()
     _unknown(t, set(d.__dataclass_fields__), w)
@@ -377,7 +386,9 @@ def _safety(t: Mapping[str, Any]) -> SafetyConfig:
         map_voxel_m=_number(t, "map_voxel_m", w, d.map_voxel_m, low=0.01, high=1.0),
         velocity_sigma=_number(t, "velocity_sigma", w, d.velocity_sigma, low=0.0, high=10.0),
         keypoint_hold=_bool(t, "keypoint_hold", w, d.keypoint_hold),
-        uncertainty=_choice(t, "uncertainty", w, d.uncertainty, get_args(UncertaintySource)))
+        uncertainty=_choice(t, "uncertainty", w, d.uncertainty, get_args(UncertaintySource)),
+        profile=(_path(t["profile"], f"{w}.profile", base).resolve() if "profile" in t
+                 else d.profile))
 
 
 def _controller(t: Mapping[str, Any]) -> ControllerConfig:
@@ -482,7 +493,7 @@ def from_mapping(raw: Mapping[str, Any], *, base_dir: Path = Path("."),
         transport=from_table(_table(raw, "transport"), base_dir=base_dir, env=env),
         source=_source(_table(raw, "source"), base_dir),
         perception=_perception(_table(raw, "perception")),
-        safety=_safety(_table(raw, "safety")),
+        safety=_safety(_table(raw, "safety"), base_dir),
         controller=_controller(_table(raw, "controller")),
         robot=robot, task=task, replay=_replay(_table(raw, "replay")),
         supervisor=_supervisor(_table(raw, "supervisor")))

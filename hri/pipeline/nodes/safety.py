@@ -20,8 +20,9 @@ from control.safety.heatmap import build_safety_map
 from control.safety.hitboxes import HitboxArrays, HitboxModel, KeypointHold, keypoint_accels
 from control.safety.pairs import SafetyParams
 from control.safety.regions import load_regions
+from hri.errors import ConfigError, InputDataError
 from hri.messages import HitboxSet, SafetyMap, SkeletonSet, implied_speed_bound
-from hri.pipeline.config import SafetyConfig
+from hri.pipeline.config import CellConfig, SafetyConfig
 from hri.pipeline.nodes.lockstep import pull
 from hri.pipeline.window import SampleWindow
 from hri.transport.keys import Topic
@@ -31,20 +32,73 @@ from hri.transport.session import Node, TypedPublisher, TypedSubscriber
 def safety_calibration(cfg: SafetyConfig, k_sigma: float) -> UncertaintyCalibration:
     """Return the keypoint uncertainty calibration the cell's ``[safety].uncertainty`` names.
 
-    ``profile``: the committed perception profile's (its velocity part falls back to
-    k · velocity_sigma when the profile has no velocity measurements); ``reported``: none.
+    ``profile``: the calibration of the cell's perception profile (``[safety].profile``; its
+    velocity part falls back to k · velocity_sigma when the profile has no velocity
+    measurements); ``reported``: none. A profile that cannot be read is a `ConfigError`
+    naming it (the node must not run on bounds it does not have).
     """
     reported = UncertaintyCalibration.reported(k_sigma, cfg.velocity_sigma)
     if cfg.uncertainty == "reported":
         return reported
     from control.scenarios.perception_profile import load_profile
 
-    cal = load_profile().calibration(k_sigma)
+    try:
+        profile = load_profile(cfg.profile)
+    except InputDataError as exc:
+        raise ConfigError(f"[safety].profile: {exc}") from None
+    cal = profile.calibration(k_sigma)
     if cal.velocity_fallback_mps.max() <= 0.0:  # no velocity section: the configured sigma
         cal = dataclasses.replace(cal, velocity_floor_mps=reported.velocity_floor_mps,
                                   velocity_factor=reported.velocity_factor,
                                   velocity_fallback_mps=reported.velocity_fallback_mps)
     return cal
+
+
+def profile_mismatch(cfg: CellConfig) -> str | None:
+    """Say why the cell's perception profile was not measured for its perception, or None.
+
+    Compares the views and the ``people_config_sha256`` the profile's eval recorded with the
+    cell's views and the digest of the tracking stage its perception node builds
+    (`nodes.perception.run_options`). None
+    too when the cell does not calibrate with a profile or its detector is not the tracking
+    stage (nothing to compare).
+    """
+    if cfg.safety.uncertainty != "profile" or cfg.perception.detector != "people":
+        return None
+    from control.scenarios.perception_profile import load_profile
+    from hri.pipeline.nodes.perception import run_options
+    from perception.evaluate import people_config_digest
+
+    try:
+        profile = load_profile(cfg.safety.profile)
+    except InputDataError as exc:
+        return str(exc)
+    views = list(cfg.perception.views or cfg.source.views)
+    if cfg.source.kind == "recording":
+        from perception.recording import read_recording_info
+
+        info = read_recording_info(cfg.source.path)
+        fps = info.fps
+        views = views or list(info.views)
+    else:
+        fps = cfg.source.fps
+    measured_views = profile.provenance.get("eval_views")
+    if measured_views is not None and sorted(measured_views) != sorted(views):
+        return (f"perception profile {cfg.safety.profile} was measured with views "
+                f"{sorted(measured_views)}, this cell's perception uses {sorted(views)}: its "
+                f"keypoint bounds may not cover this cell's errors; measure the cell with `hri "
+                f"eval cell --config CELL --json E` and `tools/perception_profile.py --eval E "
+                f"--out P`, then set [safety].profile = P")
+    options = run_options(cfg.perception, frame_gap_s=cfg.perception.every / fps)
+    mine = people_config_digest(options.config)
+    theirs = (profile.provenance.get("eval_config") or {}).get("people_config_sha256")
+    if theirs == mine:
+        return None
+    return (f"perception profile {cfg.safety.profile} was measured for another perception "
+            f"configuration (people_config_sha256 {str(theirs)[:12]}…, this cell "
+            f"{mine[:12]}…): its keypoint bounds may not cover this cell's errors; measure "
+            f"the cell with `hri eval cell --config CELL --json E` and `tools/"
+            f"perception_profile.py --eval E --out P`, then set [safety].profile = P")
 
 
 def safety_params(cfg: SafetyConfig, control_period_s: float) -> SafetyParams:
