@@ -85,3 +85,32 @@ def test_bad_arguments_are_refused() -> None:
     with pytest.raises(ConfigError, match="unknown controller 'fast'"):
         run_scenario(DANGEROUS, "fast")
     assert main(["eval", "safety", "--scenarios", "0"]) == 2
+    assert main(["eval", "safety", "--scenarios", "1", "--decision-period-ms", "1"]) == 2
+
+
+def test_the_decision_period_option_reaches_the_suite(tmp_path: Path) -> None:
+    out = tmp_path / "s.json"
+    rc = main(["eval", "safety", "--scenarios", "1", "--seed", "5", "--duration", "2",
+               "--controllers", "unguarded", "--decision-period-ms", "8", "--json", str(out)])
+    assert rc == 0 and json.loads(out.read_text())["decision_period_s"] == pytest.approx(0.008)
+
+
+def test_on_decision_sees_every_rule_decision_and_the_stops_it_causes() -> None:
+    """`run_scenario(on_decision=...)` (tools/suite_stop_causes.py): one call per decision at
+    the decision rate, and the decisions it reports are the ones that stopped the arm."""
+    from control.scenarios.suite import RunConfig
+
+    seen: list[tuple[float, float, bool]] = []
+
+    def observe(scene, decels, decision, decider) -> None:  # type: ignore[no-untyped-def]
+        assert decels.shape == (scene.n_links,) and np.all(decels > 0.0)
+        seen.append((scene.now_s, decision.time_scale, decision.brake))
+
+    cfg = RunConfig()
+    r = run_scenario(DANGEROUS, "ssm-classic", cfg, on_decision=observe)
+    assert len(seen) == int(np.ceil(DANGEROUS.duration_s / cfg.decision_period_s - 1e-9))
+    times = np.array([t for t, _, _ in seen])
+    assert np.allclose(np.diff(times), cfg.decision_period_s, atol=cfg.control_period_s)
+    stopped = sum(1 for _, s, b in seen if b or s <= 0.0) / len(seen)
+    assert stopped > 0.0  # the leaner stops the arm at times
+    assert r.stopped_fraction <= stopped + 0.2  # stopped cycles follow the stop decisions

@@ -51,6 +51,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--dropout-rate", type=float, default=0.1,
                         help="dropouts per second (each --dropout-ms long)")
     parser.add_argument("--dropout-ms", type=float, default=200.0, help="dropout length")
+    parser.add_argument("--decision-period-ms", type=float, default=1000.0 / 30.0,
+                        help="how often the rule decides [ms] (default: the perception rate, "
+                             "30 Hz; the control period, 4 ms, decides every cycle)")
 
 
 def _profile(name: str) -> PerceptionProfile | None:
@@ -82,7 +85,10 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
                                   velocity_model=args.velocity_model,
                                   velocity_sigma=args.velocity_sigma_mps,
                                   velocity_bound=2.0 * args.velocity_sigma_mps)
-    config = RunConfig(perception=perception)
+    if not args.decision_period_ms >= 4.0:
+        raise ConfigError(f"--decision-period-ms must be >= the control period (4 ms), got "
+                          f"{args.decision_period_ms}")
+    config = RunConfig(perception=perception, decision_period_s=args.decision_period_ms / 1e3)
     specs = make_specs(args.suite, args.scenarios, args.seed, args.duration)
     started = time.perf_counter()
     results = run_suite(specs, controllers, config, workers=args.workers)

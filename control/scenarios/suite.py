@@ -42,7 +42,7 @@ from control.human_aware import (
 )
 from control.kinematics import link_segments
 from control.safety.hitboxes import HitboxArrays
-from control.safety.limits import RULE_NAMES
+from control.safety.limits import RULE_NAMES, SafetyScene, SpeedDecision
 from control.safety.pairs import SafetyParams, pair_geometry
 from control.scenarios.oracle import (
     ARM_MOTION,
@@ -200,9 +200,15 @@ def _left_at(people: list[PersonMotion], caps_gap: FloatArray, dt: float) -> flo
 
 
 def run_scenario(spec: ScenarioSpec, controller: str, config: RunConfig | None = None,
-                 on_cycle: Callable[[int, float, PathState, float], None] | None = None
+                 on_cycle: Callable[[int, float, PathState, float], None] | None = None,
+                 on_decision: Callable[[SafetyScene, FloatArray, SpeedDecision,
+                                        GroupedDecider], None] | None = None
                  ) -> RunResult:
-    """Simulate one scenario under one rule; on_cycle(i, t, state, scale) observes each cycle."""
+    """Simulate one scenario under one rule; on_cycle(i, t, state, scale) observes each cycle.
+
+    on_decision(scene, decels, decision, decider) observes each decision of the rule (e.g.
+    `tools/suite_stop_causes.py`: what stopped the arm).
+    """
     from control.sim import Simulation  # mujoco only when simulating
 
     if controller not in RULE_NAMES:
@@ -249,6 +255,8 @@ def run_scenario(spec: ScenarioSpec, controller: str, config: RunConfig | None =
                 k_eff, decels = stop_decels(prof, state, pl, T)
                 scene = make_scene(robot, q_a + state.sigma * dq, k_eff, pl.v, hb, t)
                 decision = decider.decide(scene, decels)
+                if on_decision is not None:
+                    on_decision(scene, decels, decision, decider)
                 scale = 0.0 if decision.brake else decision.time_scale
             if dwell > 0.0:
                 a = 0.0
