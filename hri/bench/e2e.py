@@ -53,6 +53,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--rate-hz", type=float, default=30.0, help="input frame rate")
     parser.add_argument("--threads", type=int, default=None,
                         help="network threads per worker (default: the cell's)")
+    parser.add_argument("--schedule", choices=("alternate", "all"), default="alternate",
+                        help="the tracking stage's network schedule (default alternate: one "
+                             "network pass per frame for two views; the demo cell runs 'all' "
+                             "at 10 Hz)")
     parser.add_argument("--warmup-s", type=float, default=2.0,
                         help="run time before measuring (network and caches warm up)")
     parser.add_argument("--mode", choices=("processes", "threads"), default="processes",
@@ -71,7 +75,7 @@ def bench_config(args: argparse.Namespace) -> Any:
     cfg = CellConfig()
     perc = replace(cfg.perception, detector=args.detector,
                    views=tuple(v for v in args.views.split(",") if v),
-                   every=max(1, round(60.0 / args.rate_hz)))
+                   every=max(1, round(60.0 / args.rate_hz)), schedule=args.schedule)
     if args.threads is not None:
         perc = replace(perc, threads=args.threads)
     return replace(cfg, perception=perc)

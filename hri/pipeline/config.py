@@ -29,6 +29,8 @@ DetectorKind = Literal["people", "network", "keypoints2d"]
 RuleName = Literal["hri", "ssm-classic", "fixed-zones", "unguarded"]
 RestartPolicy = Literal["always", "on-failure", "never"]
 UncertaintySource = Literal["profile", "reported"]
+Schedule = Literal["alternate", "all"]
+"""`perception.people.SCHEDULES` (not imported: the config must load without perception)."""
 NodeName = Literal["perception", "safety", "controller", "simulation", "recorder"]
 TaskKind = Literal["blocks", "waypoints"]
 NODE_NAMES: tuple[NodeName, ...] = get_args(NodeName)
@@ -163,6 +165,14 @@ class PerceptionConfig:
     3.0 m/s from 5.9 m/s). kalman_max_age_gaps: a keypoint not updated for this many
     perception periods is reported invalid (its covariance keeps growing meanwhile, so its
     hitbox grows with it); an invalid wrist or elbow makes a hand hitbox of up to 1.35 m radius.
+
+    schedule: the ``people`` stage's network schedule (`perception.people.PeopleConfig.
+    schedule`): ``alternate`` runs the network on half of the views each frame (KCF bridges
+    the others), ``all`` on every view each frame (twice the network passes). At a
+    decimated rate the alternate schedule leaves each view's keypoints a whole extra period
+    old: the demo cell (4 views, 10 Hz) measures 68.6 mm median, p90 220 mm with ``all``
+    against 85.8 / 333 with ``alternate`` (`hri eval cell`, results/cell-perception/), hence
+    the default.
     """
 
     detector: DetectorKind = "people"
@@ -174,6 +184,7 @@ class PerceptionConfig:
     min_views: int = 2
     kalman_accel_std: float = 1.0
     kalman_max_age_gaps: float = 5.0
+    schedule: Schedule = "all"
 
 
 @dataclass(frozen=True)
@@ -347,7 +358,7 @@ def _source(t: Mapping[str, Any], base: Path) -> SourceConfig:
 def _perception(t: Mapping[str, Any]) -> PerceptionConfig:
     w = "[perception]"
     _unknown(t, {"detector", "views", "every", "input_width", "input_height", "threads",
-                 "min_views", "kalman_accel_std", "kalman_max_age_gaps"}, w)
+                 "min_views", "kalman_accel_std", "kalman_max_age_gaps", "schedule"}, w)
     d = PerceptionConfig()
     size = []
     for key, default in (("input_width", d.input_width), ("input_height", d.input_height)):
@@ -368,7 +379,8 @@ def _perception(t: Mapping[str, Any]) -> PerceptionConfig:
         kalman_accel_std=_number(t, "kalman_accel_std", w, d.kalman_accel_std, low=0.0,
                                  low_open=True, high=100.0),
         kalman_max_age_gaps=_number(t, "kalman_max_age_gaps", w, d.kalman_max_age_gaps,
-                                    low=1.0, high=20.0))
+                                    low=1.0, high=20.0),
+        schedule=_choice(t, "schedule", w, d.schedule, get_args(Schedule)))
 
 
 def _safety(t: Mapping[str, Any], base: Path) -> SafetyConfig:

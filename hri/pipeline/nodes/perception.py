@@ -170,7 +170,8 @@ def run_options(cfg: PerceptionConfig, frame_gap_s: float | None = None,
     (what `hri bench perception` and `hri eval perception` measure); the cell sets the network
     input, the threads per worker and, at a decimated rate (``frame_gap_s`` [s] between the
     frames perception sees), how long tracks and keypoints outlive a gap. Frames arrive at
-    the source's scale already, so they are not resampled again (``image_height`` 0).
+    the source's scale already, so they are not resampled again (``image_height`` 0); the cell
+    also sets the network schedule.
 
     Workers: at least one per view (``n_views``). The tracking stage hands a frame's network
     passes (at most one per view) to its estimators in turn; with fewer estimators than passes
@@ -183,7 +184,7 @@ def run_options(cfg: PerceptionConfig, frame_gap_s: float | None = None,
 
     base = RunOptions()
     people = replace(base.config, image_height=0, input_width=cfg.input_width,
-                     input_height=cfg.input_height)
+                     input_height=cfg.input_height, schedule=cfg.schedule)
     if frame_gap_s is not None:
         people = replace(people, lost_s=max(people.lost_s, 3 * frame_gap_s),
                          kalman=replace(people.kalman, accel_std=cfg.kalman_accel_std,
