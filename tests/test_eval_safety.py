@@ -93,6 +93,10 @@ def test_the_decision_period_option_reaches_the_suite(tmp_path: Path) -> None:
     rc = main(["eval", "safety", "--scenarios", "1", "--seed", "5", "--duration", "2",
                "--controllers", "unguarded", "--decision-period-ms", "8", "--json", str(out)])
     assert rc == 0 and json.loads(out.read_text())["decision_period_s"] == pytest.approx(0.008)
+    assert main(["eval", "safety", "--scenarios", "1", "--rate-hz", "0"]) == 2
+    rc = main(["eval", "safety", "--scenarios", "1", "--seed", "5", "--duration", "2",
+               "--controllers", "unguarded", "--rate-hz", "10", "--json", str(out)])
+    assert rc == 0 and json.loads(out.read_text())["perception"]["rate_hz"] == 10.0
 
 
 def test_on_decision_sees_every_rule_decision_and_the_stops_it_causes() -> None:

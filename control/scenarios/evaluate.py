@@ -43,6 +43,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "them) or the parametric Gaussian (--velocity-sigma-mps)")
     parser.add_argument("--velocity-sigma-mps", type=float, default=0.05,
                         help="parametric velocity error s.d. per axis (bound 2x)")
+    parser.add_argument("--rate-hz", type=float, default=30.0,
+                        help="perception rate [Hz] (a cell's profile: its rate, e.g. 10 for "
+                             "configs/demo-cell-perception-profile.json)")
     parser.add_argument("--latency-ms", type=float, default=60.0, help="perception latency")
     parser.add_argument("--jitter-ms", type=float, default=10.0, help="latency s.d.")
     parser.add_argument("--noise-mm", type=float, default=20.0,
@@ -75,7 +78,7 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
         raise ConfigError("--controllers needs at least one rule name")
     if args.workers < 1:
         raise ConfigError(f"--workers must be >= 1, got {args.workers}")
-    perception = PerceptionParams(latency_s=args.latency_ms / 1e3,
+    perception = PerceptionParams(rate_hz=args.rate_hz, latency_s=args.latency_ms / 1e3,
                                   latency_jitter_s=args.jitter_ms / 1e3,
                                   keypoint_sigma=args.noise_mm / 1e3, miss_prob=args.miss,
                                   dropout_rate_hz=args.dropout_rate,

@@ -104,8 +104,10 @@ class PerceptionParams:
                 vel = {"velocity": "parametric", "velocity_sigma_mps": self.velocity_sigma,
                        "velocity_bound_mps": self.velocity_bound}
             return self.profile.summary() | vel | {"k_sigma": self.noise_bound_sigmas,
-                                                   "keypoint_hold": self.keypoint_hold}
+                                                   "keypoint_hold": self.keypoint_hold,
+                                                   "rate_hz": self.rate_hz}
         return {"mode": "parametric", "keypoint_hold": self.keypoint_hold,
+                "rate_hz": self.rate_hz,
                 "latency_s": self.latency_s,
                 "latency_jitter_s": self.latency_jitter_s,
                 "keypoint_sigma_m": self.keypoint_sigma, "miss_prob": self.miss_prob,
