@@ -171,14 +171,14 @@ def score(rec: Recording, pipe: PeoplePipeline, options: RunOptions,
             skipped.append(f"frame {frame.frame_index}: {res.skipped}")
             continue
         max_people = max(max_people, len(res.skeletons.skeletons))
-        subj: Skeleton3D | None = next(
-            (s for s in res.skeletons.skeletons if s.track_id == res.subject_id), None)
-        if subject == "nearest" and 0 <= played_frame.row < len(ref):
-            subj = _nearest(res.skeletons.skeletons, ref[played_frame.row, ref_idx], kp_idx)
         row = played_frame.row
         if not played_frame.scored or not 0 <= row < len(ref):
             continue
         eligible += 1
+        subj: Skeleton3D | None = (
+            _nearest(res.skeletons.skeletons, ref[row, ref_idx], kp_idx) if subject == "nearest"
+            else next((s for s in res.skeletons.skeletons if s.track_id == res.subject_id),
+                      None))
         if subj is None:
             continue
         valid = subj.valid[kp_idx]

@@ -54,6 +54,11 @@ def safety_calibration(cfg: SafetyConfig, k_sigma: float) -> UncertaintyCalibrat
     return cal
 
 
+_REMEASURE = (": its keypoint bounds may not cover this cell's errors; measure the cell with "
+              "`hri eval cell --config CELL --json E` and `tools/perception_profile.py --eval "
+              "E --out P`, then set [safety].profile = P")
+
+
 def profile_mismatch(cfg: CellConfig) -> str | None:
     """Say why the cell's perception profile was not measured for its perception, or None.
 
@@ -85,10 +90,8 @@ def profile_mismatch(cfg: CellConfig) -> str | None:
     measured_views = profile.provenance.get("eval_views")
     if measured_views is not None and sorted(measured_views) != sorted(views):
         return (f"perception profile {cfg.safety.profile} was measured with views "
-                f"{sorted(measured_views)}, this cell's perception uses {sorted(views)}: its "
-                f"keypoint bounds may not cover this cell's errors; measure the cell with `hri "
-                f"eval cell --config CELL --json E` and `tools/perception_profile.py --eval E "
-                f"--out P`, then set [safety].profile = P")
+                f"{sorted(measured_views)}, this cell's perception uses {sorted(views)}"
+                + _REMEASURE)
     options = run_options(cfg.perception, frame_gap_s=cfg.perception.every / fps)
     mine = people_config_digest(options.config)
     theirs = (profile.provenance.get("eval_config") or {}).get("people_config_sha256")
@@ -96,9 +99,7 @@ def profile_mismatch(cfg: CellConfig) -> str | None:
         return None
     return (f"perception profile {cfg.safety.profile} was measured for another perception "
             f"configuration (people_config_sha256 {str(theirs)[:12]}…, this cell "
-            f"{mine[:12]}…): its keypoint bounds may not cover this cell's errors; measure "
-            f"the cell with `hri eval cell --config CELL --json E` and `tools/"
-            f"perception_profile.py --eval E --out P`, then set [safety].profile = P")
+            f"{mine[:12]}…)" + _REMEASURE)
 
 
 def safety_params(cfg: SafetyConfig, control_period_s: float) -> SafetyParams:
