@@ -118,3 +118,27 @@ def test_on_decision_sees_every_rule_decision_and_the_stops_it_causes() -> None:
     stopped = sum(1 for _, s, b in seen if b or s <= 0.0) / len(seen)
     assert stopped > 0.0  # the leaner stops the arm at times
     assert r.stopped_fraction <= stopped + 0.2  # stopped cycles follow the stop decisions
+
+
+def test_the_stop_cause_tool_names_binding_regions(tmp_path: Path) -> None:
+    import runpy
+    import sys
+
+    out = tmp_path / "causes.json"
+    argv = sys.argv
+    sys.argv = ["suite_stop_causes.py", "--suite", "dangerous", "--scenarios", "1", "--seed",
+                "3", "--duration", "4", "--json", str(out)]
+    try:
+        with pytest.raises(SystemExit) as done:
+            runpy.run_path(str(Path(__file__).resolve().parents[1] / "tools"
+                               / "suite_stop_causes.py"), run_name="__main__")
+    finally:
+        sys.argv = argv
+    assert done.value.code == 0
+    data = json.loads(out.read_text())
+    (entry,) = data["kinds"].values()
+    assert set(entry["cycles"]) == {"hri", "ssm-classic"}
+    assert sum(entry["ssm-classic"].values()) == pytest.approx(1.0, abs=1e-3)
+    # the leaner slows hri; each such decision names a body region and measured or not
+    named = [k for k in entry["hri"] if k.startswith(("limited:", "stopped:"))]
+    assert named and all(k.split(":")[2] in ("measured", "unmeasured") for k in named)

@@ -28,7 +28,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from control.human_aware import GroupedDecider  # noqa: E402
 from control.safety.limits import HriRule, SafetyScene, SpeedDecision  # noqa: E402
 from control.safety.pairs import fast_link_limits  # noqa: E402
-from control.scenarios.evaluate import _profile  # noqa: E402
+from control.scenarios.evaluate import named_profile  # noqa: E402
 from control.scenarios.perception_model import PerceptionParams  # noqa: E402
 from control.scenarios.suite import RunConfig, make_specs, run_scenario  # noqa: E402
 from hri.messages import BodyRegion  # noqa: E402
@@ -55,17 +55,18 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--scenarios", type=int, default=30)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--suite", default="standard")
+    parser.add_argument("--duration", type=float, default=12.0, help="scenario length [s]")
     parser.add_argument("--controllers", default="hri,ssm-classic")
     parser.add_argument("--perception-profile", default="default")
     parser.add_argument("--json", type=Path, default=None)
     args = parser.parse_args(argv)
-    cfg = RunConfig(perception=PerceptionParams(profile=_profile(args.perception_profile)))
+    cfg = RunConfig(perception=PerceptionParams(profile=named_profile(args.perception_profile)))
     controllers = [c for c in args.controllers.split(",") if c]
     counts: dict[str, dict[str, collections.Counter[str]]] = collections.defaultdict(
         lambda: collections.defaultdict(collections.Counter))
     cycles: dict[str, dict[str, float]] = collections.defaultdict(
         lambda: collections.defaultdict(float))
-    for spec in make_specs(args.suite, args.scenarios, args.seed):
+    for spec in make_specs(args.suite, args.scenarios, args.seed, args.duration):
         kind = "+".join(spec.kinds)
         for c in controllers:
             tally = counts[c][kind]

@@ -59,7 +59,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "30 Hz; the control period, 4 ms, decides every cycle)")
 
 
-def _profile(name: str) -> PerceptionProfile | None:
+def named_profile(name: str) -> PerceptionProfile | None:
     """Return the profile --perception-profile names ('none': None; 'default': committed)."""
     from control.scenarios.perception_profile import DEFAULT_PROFILE, load_profile
 
@@ -83,7 +83,7 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
                                   keypoint_sigma=args.noise_mm / 1e3, miss_prob=args.miss,
                                   dropout_rate_hz=args.dropout_rate,
                                   dropout_s=args.dropout_ms / 1e3,
-                                  profile=_profile(args.perception_profile),
+                                  profile=named_profile(args.perception_profile),
                                   keypoint_hold=args.keypoint_hold,
                                   velocity_model=args.velocity_model,
                                   velocity_sigma=args.velocity_sigma_mps,
