@@ -31,6 +31,7 @@ def run(args: argparse.Namespace) -> int:
 
     from hri.pipeline.config import load_cell_config
     from hri.pipeline.live import setup_json_logging
+    from hri.pipeline.nodes.safety import profile_mismatch
     from hri.pipeline.supervisor import Supervisor, install_stop_handlers
 
     cfg = load_cell_config(args.config)
@@ -39,10 +40,8 @@ def run(args: argparse.Namespace) -> int:
     if args.rerun is not None:
         nodes.append("recorder")
         extra["recorder"] = ["--rerun", str(args.rerun)]
+    warning = profile_mismatch(cfg)
     if args.check:
-        from hri.pipeline.nodes.safety import profile_mismatch
-
-        warning = profile_mismatch(cfg)
         if warning is not None:
             print(f"warning: {warning}")
         print(f"{args.config}: valid; nodes {', '.join(nodes)}; source {cfg.source.kind} "
@@ -51,9 +50,6 @@ def run(args: argparse.Namespace) -> int:
               f"{list(cfg.transport.connect)}")
         return 0
     setup_json_logging()
-    from hri.pipeline.nodes.safety import profile_mismatch
-
-    warning = profile_mismatch(cfg)
     if warning is not None:
         logging.getLogger("hri.run").warning("%s", warning)
     stop = threading.Event()

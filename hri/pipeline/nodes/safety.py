@@ -64,9 +64,9 @@ def profile_mismatch(cfg: CellConfig) -> str | None:
 
     Compares the views and the ``people_config_sha256`` the profile's eval recorded with the
     cell's views and the digest of the tracking stage its perception node builds
-    (`nodes.perception.run_options`). None
-    too when the cell does not calibrate with a profile or its detector is not the tracking
-    stage (nothing to compare).
+    (`nodes.perception.run_options`). None too when the cell does not calibrate with a
+    profile or its detector is not the tracking stage (nothing to compare). Not compared:
+    ``[source].image_scale`` (the profile does not record it).
     """
     if cfg.safety.uncertainty != "profile" or cfg.perception.detector != "people":
         return None
