@@ -37,7 +37,7 @@ from control.multi import (
 from control.planning.moves import BlockLayout, initial_configuration, moves_from_plan
 from control.planning.pddl import Problem
 from control.robot import FloatArray, Robot
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 Action = Literal["none", "attach", "release"]
 

@@ -49,7 +49,7 @@ from control.safety.limits import (
     time_scale,
 )
 from control.safety.pairs import SafetyParams
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 FloatArray = NDArray[np.float64]
 

@@ -24,7 +24,7 @@ from control.model import (
     speed_after,
 )
 from control.robot import DHJoint
-from hri.errors import ConfigError, choices
+from hri.core.errors import ConfigError, choices
 
 ControllerKind = Literal["seed", "max-admissible"]
 CONTROLLER_KINDS: tuple[ControllerKind, ...] = ("seed", "max-admissible")

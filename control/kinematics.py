@@ -29,7 +29,7 @@ from typing import cast
 import numpy as np
 
 from control.robot import FloatArray, Robot
-from hri.errors import ConfigError, InputDataError, UnreachableError
+from hri.core.errors import ConfigError, InputDataError, UnreachableError
 
 
 def rot_x(angle: float) -> FloatArray:

@@ -15,7 +15,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol
 
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 
 class Clock(Protocol):

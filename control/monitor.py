@@ -24,7 +24,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from control.joint import JointLimits, brake_accel, integrate
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 FloatArray = NDArray[np.float64]
 

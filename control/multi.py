@@ -66,7 +66,7 @@ from control.model import (
     invariant,
 )
 from control.robot import Robot
-from hri.errors import ConfigError, HriError, choices
+from hri.core.errors import ConfigError, HriError, choices
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]

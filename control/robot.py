@@ -22,7 +22,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from hri.errors import ConfigError, choices
+from hri.core.errors import ConfigError, choices
 
 JointKind = Literal["revolute", "prismatic"]
 DHConvention = Literal["standard", "modified"]

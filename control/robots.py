@@ -17,7 +17,7 @@ from typing import Literal, get_args
 import numpy as np
 
 from control.robot import DHJoint, JointKind, Robot
-from hri.errors import ConfigError, choices
+from hri.core.errors import ConfigError, choices
 
 RobotName = Literal["planar2r", "cartesian3p", "arm4", "panda", "ur5e", "iiwa14"]
 ROBOT_NAMES: tuple[RobotName, ...] = get_args(RobotName)

@@ -42,7 +42,7 @@ from control.multi import (
     wrap_target,
 )
 from control.robot import Robot
-from hri.errors import ConfigError, UnreachableError
+from hri.core.errors import ConfigError, UnreachableError
 
 FloatArray = NDArray[np.float64]
 

@@ -20,7 +20,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import linear_sum_assignment
 
-from hri.errors import InputDataError
+from hri.core.errors import InputDataError
 from perception.calibration import CameraModel
 
 FloatArray = NDArray[np.float64]

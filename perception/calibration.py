@@ -23,7 +23,7 @@ from typing import Any, Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from hri.errors import InputDataError, choices
+from hri.core.errors import InputDataError, choices
 
 FloatArray = NDArray[np.float64]
 

@@ -22,8 +22,8 @@ from typing import Any, Literal
 
 import numpy as np
 
-from hri.errors import InputDataError
-from hri.messages import KEYPOINT_NAMES, Skeleton3D
+from hri.core.errors import InputDataError
+from hri.core.messages import KEYPOINT_NAMES, Skeleton3D
 from perception.people import PROFILES, SCHEDULES, STAGES, PeopleConfig, PeoplePipeline
 from perception.pose.backend import BACKENDS, PRECISIONS, BackendName, Precision, make_backend
 from perception.pose.estimator import InputSize, PoseEstimator

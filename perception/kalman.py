@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from hri.errors import InputDataError
+from hri.core.errors import InputDataError
 
 FloatArray = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]

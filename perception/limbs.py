@@ -27,7 +27,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import NDArray
 
-from hri.errors import InputDataError
+from hri.core.errors import InputDataError
 from perception.association import Observation
 from perception.calibration import CameraModel
 from perception.triangulation import Triangulated

@@ -27,8 +27,9 @@ import cv2
 import numpy as np
 from numpy.typing import NDArray
 
-from hri.errors import InputDataError, choices
-from hri.messages import N_KEYPOINTS, Skeleton3D, SkeletonSet
+from hri.core.errors import InputDataError, choices
+from hri.core.messages import N_KEYPOINTS, Skeleton3D, SkeletonSet
+from hri.core.skeleton import CocoPart as P
 from perception.association import (
     AssociationParams,
     Observation,
@@ -221,17 +222,21 @@ def _keep(tri: Triangulated, valid: BoolArray) -> Triangulated:
 # shank ≈ 0.25, shoulder width ≈ 0.26 for statures 1.5–2.0 m; keypoints are not joint centres,
 # so ±40 % more): a triangulated segment outside its range holds a mismatched keypoint.
 BONES: tuple[tuple[int, int, float, float], ...] = (
-    (2, 3, 0.15, 0.50), (3, 4, 0.12, 0.45), (5, 6, 0.15, 0.50), (6, 7, 0.12, 0.45),
-    (8, 9, 0.22, 0.70), (9, 10, 0.22, 0.70), (11, 12, 0.22, 0.70), (12, 13, 0.22, 0.70),
-    (2, 5, 0.18, 0.60), (8, 11, 0.10, 0.50), (1, 2, 0.08, 0.35), (1, 5, 0.08, 0.35),
+    (P.R_SHOULDER, P.R_ELBOW, 0.15, 0.50), (P.R_ELBOW, P.R_WRIST, 0.12, 0.45),
+    (P.L_SHOULDER, P.L_ELBOW, 0.15, 0.50), (P.L_ELBOW, P.L_WRIST, 0.12, 0.45),
+    (P.R_HIP, P.R_KNEE, 0.22, 0.70), (P.R_KNEE, P.R_ANKLE, 0.22, 0.70),
+    (P.L_HIP, P.L_KNEE, 0.22, 0.70), (P.L_KNEE, P.L_ANKLE, 0.22, 0.70),
+    (P.R_SHOULDER, P.L_SHOULDER, 0.18, 0.60), (P.R_HIP, P.L_HIP, 0.10, 0.50),
+    (P.NECK, P.R_SHOULDER, 0.08, 0.35), (P.NECK, P.L_SHOULDER, 0.08, 0.35),
 )
 
 
 # Upper bounds only [m], closing the tree of BONES over torso and head (neck to hip ≈ 0.30,
 # neck to nose ≈ 0.12 of stature, generous as above).
 _REACH_LINKS: tuple[tuple[int, int, float], ...] = (
-    (1, 8, 0.80), (1, 11, 0.80), (1, 0, 0.35), (0, 14, 0.12), (0, 15, 0.12),
-    (14, 16, 0.18), (15, 17, 0.18),
+    (P.NECK, P.R_HIP, 0.80), (P.NECK, P.L_HIP, 0.80), (P.NECK, P.NOSE, 0.35),
+    (P.NOSE, P.R_EYE, 0.12), (P.NOSE, P.L_EYE, 0.12), (P.R_EYE, P.R_EAR, 0.18),
+    (P.L_EYE, P.L_EAR, 0.18),
 )
 
 

@@ -22,7 +22,7 @@ from typing import Any, Literal, get_args
 import numpy as np
 from numpy.typing import NDArray
 
-from hri.errors import InputDataError, choices
+from hri.core.errors import InputDataError, choices
 from perception.calibration import Rig, load_calibration
 
 ImageArray = NDArray[np.uint8]
@@ -43,7 +43,7 @@ COCO18_INDEX: dict[OpenPoseModel, tuple[int, ...]] = {
     "COCO": tuple(range(18)),
 }
 BODY25_TO_COCO18 = COCO18_INDEX["BODY_25"]
-# TRC marker names of Pose2Sim's reference skeleton → COCO-18 names of hri.messages.
+# TRC marker names of Pose2Sim's reference skeleton → COCO-18 names of hri.core.messages.
 TRC_TO_COCO18: dict[str, str] = {
     "Nose": "nose", "Neck": "neck",
     "RShoulder": "r_shoulder", "RElbow": "r_elbow", "RWrist": "r_wrist",

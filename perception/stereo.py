@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any, Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from hri.errors import InputDataError, choices
+from hri.core.errors import InputDataError, choices
 from perception.calibration import CameraModel, Rig
 
 if TYPE_CHECKING:

@@ -18,7 +18,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import linear_sum_assignment
 
-from hri.errors import InputDataError
+from hri.core.errors import InputDataError
 
 FloatArray = NDArray[np.float64]
 Box = tuple[float, float, float, float]  # x0, y0, x1, y1 [px]

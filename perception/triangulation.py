@@ -17,7 +17,7 @@ from itertools import combinations
 import numpy as np
 from numpy.typing import NDArray
 
-from hri.errors import InputDataError
+from hri.core.errors import InputDataError
 from perception.calibration import CameraModel
 
 FloatArray = NDArray[np.float64]

@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from hri.cli.main import main
-from hri.errors import InputDataError
+from hri.core.errors import InputDataError
 from perception.calibration import (
     CameraModel,
     Rig,

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 from hri.pipeline.config import CellConfig, from_mapping, load_cell_config
 
 REPO = Path(__file__).resolve().parents[1]
@@ -97,7 +97,7 @@ def test_velocity_sigma_reaches_the_hitboxes_speed_bound() -> None:
     import numpy as np
 
     from control.robots import get_robot
-    from hri.messages import Skeleton3D
+    from hri.core.messages import Skeleton3D
     from hri.pipeline.nodes.safety import SafetyNode, safety_params
 
     cfg = from_mapping({"safety": {"velocity_sigma": 0.45}})

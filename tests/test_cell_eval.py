@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from control.scenarios.perception_profile import DEFAULT_PROFILE, load_profile
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 from hri.pipeline.cell_eval import evaluate_cell, played_frames
 from hri.pipeline.config import DEFAULT_CELL_PROFILE, CellConfig, from_mapping, load_cell_config
 from hri.pipeline.nodes.safety import profile_mismatch, safety_calibration

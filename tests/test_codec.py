@@ -13,7 +13,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
-from hri.messages import (
+from hri.core.messages import (
     N_KEYPOINTS,
     ArmState,
     BodyRegion,

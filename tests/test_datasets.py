@@ -10,7 +10,7 @@ import cv2
 import numpy as np
 import pytest
 
-from hri.messages import KEYPOINT_NAMES
+from hri.core.messages import KEYPOINT_NAMES
 from perception.calibration import load_calibration
 from perception.recording import TRC_TO_COCO18, open_recording
 

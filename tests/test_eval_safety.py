@@ -11,7 +11,7 @@ import pytest
 from control.human_aware import PathState
 from control.scenarios.suite import RunResult, aggregate, make_specs, run_scenario
 from hri.cli.main import main
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 # A leaner: walks up, leans the head in over the table twice, steps back and leaves at ~8 s.
 DANGEROUS = make_specs("dangerous", 1, 3, duration_s=12.0)[0]

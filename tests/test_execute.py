@@ -140,7 +140,7 @@ def test_cli_plan_execute_reports_the_simulated_goal_check(
 
 
 def test_execution_refuses_a_task_without_blocks(tmp_path: Path) -> None:
-    from hri.errors import ConfigError
+    from hri.core.errors import ConfigError
 
     (tmp_path / "domain.pddl").write_text(DOMAIN)
     (tmp_path / "empty.pddl").write_text(
@@ -153,7 +153,7 @@ def test_execution_refuses_a_task_without_blocks(tmp_path: Path) -> None:
 
 
 def test_blocks_cell_raises_on_mujoco_warnings_and_refuses_a_bad_control_period() -> None:
-    from hri.errors import ConfigError, SimulationError
+    from hri.core.errors import ConfigError, SimulationError
 
     robot = panda()
     layout = cell_layout(2)

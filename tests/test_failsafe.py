@@ -16,7 +16,7 @@ import pytest
 
 from control.robots import get_robot
 from control.safety.hitboxes import HitboxModel
-from hri.messages import ArmState, Skeleton3D, SkeletonSet
+from hri.core.messages import ArmState, Skeleton3D, SkeletonSet
 from hri.pipeline.config import CellConfig, SafetyConfig
 from hri.pipeline.faults import LinkFaults
 from hri.pipeline.nodes.controller import ControllerNode
@@ -207,14 +207,14 @@ def test_a_camera_that_stops_delivering_is_reported_and_the_source_ends() -> Non
 
 
 def test_fault_link_parameters_are_checked() -> None:
-    from hri.errors import ConfigError
+    from hri.core.errors import ConfigError
 
     with pytest.raises(ConfigError, match=r"drop probability 1.0; accepted: \[0, 1\)"):
         LinkFaults(np.random.default_rng(0), drop=1.0)
 
 
 def test_withheld_frames_do_not_claim_an_empty_cell() -> None:
-    from hri.errors import InputDataError
+    from hri.core.errors import InputDataError
     from hri.pipeline.config import PerceptionConfig
     from hri.pipeline.nodes.perception import Detector, PerceptionNode, ViewKeypoints
     from hri.pipeline.nodes.source import SourceItem

@@ -27,7 +27,7 @@ from control.safety.hitboxes import HitboxArrays
 from control.safety.limits import HriRule, SafetyScene, SsmClassicRule, make_rule
 from control.safety.pairs import hitbox_limits, pair_geometry
 from control.scenarios.task import pick_place_task
-from hri.messages import BodyRegion
+from hri.core.messages import BodyRegion
 
 T = 0.004
 

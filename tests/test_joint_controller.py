@@ -14,7 +14,7 @@ from control.joint import (
 )
 from control.model import invariant, position_after, speed_after
 from control.robot import DHJoint
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 KINDS = ("seed", "max-admissible")
 SAMPLES = (0.0, 0.125, 0.25, 0.5, 0.75, 0.9, 1.0)

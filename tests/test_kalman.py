@@ -8,7 +8,7 @@ from filterpy.kalman import KalmanFilter
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from hri.errors import InputDataError
+from hri.core.errors import InputDataError
 from perception.kalman import KalmanParams, KeypointKalman, process_noise, transition
 
 

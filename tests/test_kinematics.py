@@ -27,7 +27,7 @@ from control.kinematics import (
 )
 from control.robot import DHJoint, Robot
 from control.robots import ROBOT_NAMES, get_robot
-from hri.errors import ConfigError, InputDataError, UnreachableError
+from hri.core.errors import ConfigError, InputDataError, UnreachableError
 
 ROBOTS = {name: get_robot(name) for name in ROBOT_NAMES}
 

@@ -11,7 +11,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from hri.errors import InputDataError
+from hri.core.errors import InputDataError
 from perception.pose.landmarks import (
     LANDMARK_PATHS,
     NET_SIZE,

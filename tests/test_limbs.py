@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from hri.errors import InputDataError
+from hri.core.errors import InputDataError
 from perception.association import Observation
 from perception.calibration import CameraModel
 from perception.limbs import (

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from control.loop import SimulatedClock, TimeTriggeredLoop
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 
 def test_deadlines_are_absolute_despite_jitter() -> None:

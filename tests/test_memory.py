@@ -7,7 +7,7 @@ import ctypes.util
 
 import pytest
 
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 from hri.pipeline.memory import HeapTrimmer, limit_arenas, rss_mib, trim_heap
 
 libc_name = ctypes.util.find_library("c")

@@ -7,7 +7,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from hri.messages import (
+from hri.core.messages import (
     N_KEYPOINTS,
     ArmState,
     BodyRegion,

@@ -7,7 +7,7 @@ from hypothesis import strategies as st
 
 from control.joint import JointLimits, integrate, joint_accel
 from control.monitor import MonitorConfig, RuntimeMonitor, transition_fits
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 WEAK = 0.8  # the faulty actuator delivers 80% of any commanded deceleration
 

@@ -19,7 +19,7 @@ from control.multi import (
     wrap_target,
 )
 from control.robots import get_robot
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 DEG = math.pi / 180.0
 SEED_START = np.array([-10.0, 170.0]) * DEG

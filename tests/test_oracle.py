@@ -11,7 +11,7 @@ from control.scenarios.oracle import Oracle, true_capsules
 from control.scenarios.people import generate
 from control.scenarios.task import pick_place_task
 from control.sim import Simulation
-from hri.messages import BodyRegion
+from hri.core.messages import BodyRegion
 
 REGIONS = np.array([int(BodyRegion.FACE), int(BodyRegion.HAND)])
 

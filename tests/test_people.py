@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 from hri.cli.main import main
-from hri.errors import InputDataError
-from hri.messages import KEYPOINT_NAMES
+from hri.core.errors import InputDataError
+from hri.core.messages import KEYPOINT_NAMES
 from perception.association import Observation, TrackPrediction
 from perception.calibration import CameraModel
 from perception.evaluate import RunOptions, make_estimators

@@ -19,8 +19,8 @@ from control.scenarios.perception_profile import (
     map_std_to_coco18,
     profile_from_json,
 )
-from hri.errors import InputDataError
-from hri.messages import KEYPOINT_NAMES
+from hri.core.errors import InputDataError
+from hri.core.messages import KEYPOINT_NAMES
 
 EVAL_JOINTS = ["r_shoulder", "l_shoulder", "r_elbow", "l_elbow", "r_wrist", "l_wrist", "r_hip",
                "l_hip", "r_knee", "l_knee", "r_ankle", "l_ankle"]

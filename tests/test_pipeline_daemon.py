@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hri.messages import ArmState, SpeedCommand
+from hri.core.messages import ArmState, SpeedCommand
 from hri.pipeline.config import CellConfig, load_cell_config
 from hri.pipeline.supervisor import STOP_ORDER, Supervisor
 from hri.transport.config import free_port, loopback_peer

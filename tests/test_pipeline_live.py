@@ -11,7 +11,7 @@ import pytest
 
 from control.robots import get_robot
 from control.safety.hitboxes import HitboxModel
-from hri.messages import ArmState, Skeleton3D
+from hri.core.messages import ArmState, Skeleton3D
 from hri.pipeline.config import CellConfig, PerceptionConfig, SafetyConfig
 from hri.pipeline.live import PaceStats, PlayClock, paced_recording, run_periodic
 from hri.pipeline.nodes.controller import ControllerNode
@@ -132,7 +132,7 @@ def test_the_tracking_stage_gets_an_estimator_per_view_on_the_benchmarked_defaul
 
 def test_hitboxes_go_out_before_the_heat_map_is_built() -> None:
     from control.safety.hitboxes import HitboxArrays
-    from hri.messages import SafetyMap, SkeletonSet
+    from hri.core.messages import SafetyMap, SkeletonSet
     from hri.pipeline.nodes.safety import SafetyNode
 
     events: list[str] = []

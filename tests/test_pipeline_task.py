@@ -10,7 +10,7 @@ import pytest
 from control.kinematics import tool_pose
 from control.robots import get_robot
 from control.sim.blocks import cell_layout
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 from hri.pipeline.config import TaskConfig
 from hri.pipeline.task import WaypointCycle, planned_cycle
 

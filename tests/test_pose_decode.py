@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from hri.errors import InputDataError
+from hri.core.errors import InputDataError
 from perception.pose.decode import DecodeParams, bilinear, decode, find_peaks
 from perception.pose.skeleton import (
     LIMB_PAF_CHANNELS,

@@ -14,7 +14,7 @@ import pytest
 import torch
 from tensorboard.compat.proto import graph_pb2
 
-from hri.errors import InputDataError
+from hri.core.errors import InputDataError
 from perception.pose.graph import (
     HEATMAP_OUTPUT,
     PAF_OUTPUT,

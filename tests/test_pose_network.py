@@ -9,7 +9,7 @@ import cv2
 import numpy as np
 import pytest
 
-from hri.errors import InputDataError
+from hri.core.errors import InputDataError
 from perception.pose.backend import (
     OnnxBackend,
     OpenVinoBackend,

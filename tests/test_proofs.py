@@ -20,7 +20,7 @@ from control.proofs.obligation import Claim, Obligation, discharge
 from control.proofs.registry import PROVIDERS, Registry
 from hri.cli.main import main
 from hri.cli.prove import prove_and_report
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 OURS = ("control.proofs.joint1d", "control.proofs.liveness", "control.proofs.reflected",
         "control.proofs.relative", "control.proofs.lever", "control.proofs.fk_box")

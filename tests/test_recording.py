@@ -8,7 +8,7 @@ import cv2
 import numpy as np
 import pytest
 
-from hri.errors import InputDataError
+from hri.core.errors import InputDataError
 from perception.calibration import load_calibration, save_pose2sim_toml
 from perception.recording import (
     BODY25_TO_COCO18,

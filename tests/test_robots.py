@@ -7,7 +7,7 @@ import pytest
 
 from control.kinematics import jacobian, tool_pose
 from control.robots import ROBOT_NAMES, get_robot
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 
 @pytest.mark.parametrize("name", ROBOT_NAMES)

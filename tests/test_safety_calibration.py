@@ -16,8 +16,8 @@ from control.safety.calibration import (
     largest_std,
 )
 from control.safety.hitboxes import LAYOUT, HitboxModel
-from hri.errors import ConfigError
-from hri.messages import KEYPOINT_NAMES, N_KEYPOINTS, Skeleton3D
+from hri.core.errors import ConfigError
+from hri.core.messages import KEYPOINT_NAMES, N_KEYPOINTS, Skeleton3D
 
 K = 3.5
 R_SHOULDER, L_SHOULDER = KEYPOINT_NAMES.index("r_shoulder"), KEYPOINT_NAMES.index("l_shoulder")
@@ -123,7 +123,7 @@ def test_the_safety_node_applies_the_committed_profiles_calibration() -> None:
     cell's) — the kind the safety suite reports."""
     from control.robots import get_robot
     from control.scenarios.perception_profile import load_profile
-    from hri.messages import SkeletonSet
+    from hri.core.messages import SkeletonSet
     from hri.pipeline.config import from_mapping
     from hri.pipeline.nodes.safety import SafetyNode, safety_params
 

@@ -15,7 +15,7 @@ from hypothesis import strategies as st
 from control.safety.hitboxes import HitboxArrays
 from control.safety.limits import HriRule, SafetyScene, decide
 from control.safety.pairs import SafetyParams
-from hri.messages import BodyRegion
+from hri.core.messages import BodyRegion
 
 LINK_R, FACE_R, LINK_LEN = 0.05, 0.10, 0.3
 

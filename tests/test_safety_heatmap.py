@@ -19,8 +19,8 @@ from control.safety.heatmap import (
 )
 from control.safety.hitboxes import HitboxArrays
 from control.safety.pairs import SafetyParams
-from hri.errors import ConfigError
-from hri.messages import BodyRegion
+from hri.core.errors import ConfigError
+from hri.core.messages import BodyRegion
 
 PARAMS = SafetyParams()
 

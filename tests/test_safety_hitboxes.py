@@ -16,8 +16,8 @@ from control.safety.hitboxes import (
 )
 from control.safety.limits import RULE_NAMES, arm_scene, decide, make_rule
 from control.safety.pairs import SafetyParams
-from hri.errors import ConfigError
-from hri.messages import BodyRegion, Hitbox, HitboxSet, Skeleton3D
+from hri.core.errors import ConfigError
+from hri.core.messages import BodyRegion, Hitbox, HitboxSet, Skeleton3D
 from hri.transport.codec import decode, encode
 
 # Body segments whose points must lie in a hitbox of the given region (skeleton lines).
@@ -219,7 +219,7 @@ def test_bad_dimensions_are_rejected_with_a_clear_message() -> None:
 
 
 def test_several_people_in_one_message() -> None:
-    from hri.messages import SkeletonSet
+    from hri.core.messages import SkeletonSet
 
     a = skeleton(stamp=5.0)
     b = Skeleton3D(track_id=4, stamp_s=5.0, frame_index=0, keypoints=STANDING + [1.0, 0, 0],

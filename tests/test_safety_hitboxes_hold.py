@@ -16,8 +16,8 @@ from control.safety.hitboxes import (
     keypoint_accels,
 )
 from control.safety.regions import load_regions
-from hri.errors import ConfigError
-from hri.messages import Skeleton3D
+from hri.core.errors import ConfigError
+from hri.core.messages import Skeleton3D
 
 K = 3.0
 MODEL = HitboxModel(k_sigma=K, velocity_sigma=0.1)
@@ -114,7 +114,7 @@ def test_the_hold_refuses_frames_out_of_stamp_order_and_bad_arguments() -> None:
 def test_each_keypoint_holds_with_the_largest_acceleration_of_its_regions() -> None:
     acc = keypoint_accels(load_regions().human_accels)
     table = load_regions().human_accels
-    from hri.messages import BodyRegion
+    from hri.core.messages import BodyRegion
 
     assert acc[R_WRIST] == acc[R_ELBOW] == max(table[int(BodyRegion.HAND)],
                                                table[int(BodyRegion.FOREARM)])
@@ -153,7 +153,7 @@ def test_the_pipelines_safety_node_holds_lost_keypoints_as_the_suite_does(hold: 
     """The live/replay safety node applies the same hold the safety suite measures with
     (`[safety].keypoint_hold`, on by default); off, a lost forearm is unmeasured at once."""
     from control.robots import get_robot
-    from hri.messages import SkeletonSet
+    from hri.core.messages import SkeletonSet
     from hri.pipeline.config import from_mapping
     from hri.pipeline.nodes.safety import SafetyNode, safety_params
 

@@ -27,8 +27,8 @@ from control.safety.pairs import (
     prepare,
 )
 from control.safety.separation import max_link_speed_unmeasured
-from hri.errors import ConfigError
-from hri.messages import BodyRegion
+from hri.core.errors import ConfigError
+from hri.core.messages import BodyRegion
 
 ROBOT = get_robot("panda")
 Q = np.array([0.0, -0.4, 0.0, -2.0, 0.0, 1.6, 0.8])
@@ -348,7 +348,7 @@ def test_arm_scene_with_shared_segments_and_speeds_equals_the_computed_one() -> 
 def test_padded_map_lookup_equals_heatmap_lookup(seed: int, shape: tuple[int, int, int]) -> None:
     from control.safety.heatmap import lookup
     from control.safety.limits import PaddedMap
-    from hri.messages import SafetyMap
+    from hri.core.messages import SafetyMap
 
     rng = np.random.default_rng(seed)
     voxel = float(rng.uniform(0.02, 0.3))

@@ -7,8 +7,8 @@ from typing import Any
 import pytest
 
 from control.safety.regions import DEFAULT_TABLE_PATH, contact_speed, load_regions, parse_table
-from hri.errors import ConfigError
-from hri.messages import BodyRegion
+from hri.core.errors import ConfigError
+from hri.core.messages import BodyRegion
 
 
 def _raw() -> dict[str, Any]:

@@ -12,8 +12,8 @@ from hypothesis import strategies as st
 
 from control.robots import get_robot
 from control.safety.hitboxes import HitboxModel
-from hri.errors import ConfigError
-from hri.messages import ArmState, Skeleton3D
+from hri.core.errors import ConfigError
+from hri.core.messages import ArmState, Skeleton3D
 from hri.pipeline import window as window_module
 from hri.pipeline.config import SafetyConfig
 from hri.pipeline.nodes import controller as controller_module
@@ -120,7 +120,7 @@ def test_the_live_controllers_series_do_not_grow_while_their_window_fills() -> N
 
 
 def test_the_live_safety_nodes_series_do_not_grow_while_their_window_fills() -> None:
-    from hri.messages import SkeletonSet
+    from hri.core.messages import SkeletonSet
     from hri.pipeline.nodes import safety as safety_module
     from hri.pipeline.nodes.safety import SafetyNode
 

@@ -14,7 +14,7 @@ from control.scenarios.people import PERSON_KINDS, coco_from_trc, generate, reco
 from control.scenarios.perception_model import ObservationFeed, PerceptionParams, observe
 from control.scenarios.suite import make_specs, scenario_inputs
 from control.scenarios.task import pick_place_task
-from hri.errors import ConfigError, InputDataError
+from hri.core.errors import ConfigError, InputDataError
 
 DT = 0.004
 
@@ -138,7 +138,7 @@ from control.scenarios.perception_profile import (  # noqa: E402
     sample_errors,
     sample_latencies,
 )
-from hri.messages import KEYPOINT_NAMES  # noqa: E402
+from hri.core.messages import KEYPOINT_NAMES  # noqa: E402
 
 EVAL_JOINTS = ["r_shoulder", "l_shoulder", "r_elbow", "l_elbow", "r_wrist", "l_wrist", "r_hip",
                "l_hip", "r_knee", "l_knee", "r_ankle", "l_ankle"]

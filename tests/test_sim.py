@@ -17,7 +17,7 @@ from control.robots import ROBOT_NAMES, get_robot
 from control.sim import Simulation, build_mjcf
 from control.sim.mjcf import SceneExtras
 from control.sim.simulation import acceleration_schedule
-from hri.errors import ConfigError, InputDataError, SimulationError
+from hri.core.errors import ConfigError, InputDataError, SimulationError
 
 ROBOTS: dict[str, Robot] = {name: get_robot(name) for name in ROBOT_NAMES}
 

@@ -8,7 +8,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from hri.errors import InputDataError
+from hri.core.errors import InputDataError
 from perception.calibration import CameraModel, Rig, calibrate_stereo, load_calibration
 from perception.stereo import (
     RectifiedGeometry,

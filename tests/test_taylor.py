@@ -20,7 +20,7 @@ from control.proofs.taylor import (
     trig_approximation,
 )
 from control.robot import DHJoint, Robot
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 # math.sin/cos are within 1 ulp (glibc); that is the reference's own error.
 REF_ULP = 2.0**-52

@@ -3,7 +3,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from hri.errors import InputDataError
+from hri.core.errors import InputDataError
 from perception.tracking import TrackingParams, ViewTracker, iou, keypoint_box, union_box
 
 W, H = 320, 240

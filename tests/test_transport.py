@@ -14,7 +14,7 @@ from collections.abc import Iterator
 import numpy as np
 import pytest
 
-from hri.messages import (
+from hri.core.messages import (
     N_KEYPOINTS,
     ArmState,
     BodyRegion,

@@ -10,8 +10,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hri.errors import ConfigError
-from hri.messages import BodyRegion, Heartbeat, Hitbox, HitboxSet, SpeedCommand
+from hri.core.errors import ConfigError
+from hri.core.messages import BodyRegion, Heartbeat, Hitbox, HitboxSet, SpeedCommand
 from hri.transport.config import (
     AccessPolicy,
     Credentials,

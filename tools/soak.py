@@ -199,7 +199,7 @@ def main() -> int:
                           if k not in ("windows", "rss_samples", "proc_samples")}, indent=1))
         return 0
     os.environ.setdefault("RERUN_ANALYTICS", "0")
-    from hri.messages import SpeedCommand
+    from hri.core.messages import SpeedCommand
     from hri.pipeline.config import CellConfig, load_cell_config
     from hri.pipeline.live import PlayClock
     from hri.pipeline.supervisor import Supervisor, install_stop_handlers
@@ -381,7 +381,7 @@ def in_process_arm(args: argparse.Namespace) -> int:
     growth is measured apart from the other's.
     """
     from control.safety.limits import SpeedDecision
-    from hri.messages import ArmState
+    from hri.core.messages import ArmState
     from hri.pipeline import live
     from hri.pipeline.config import CellConfig, load_cell_config
     from hri.pipeline.nodes.controller import ControllerNode

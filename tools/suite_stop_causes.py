@@ -31,7 +31,7 @@ from control.safety.pairs import fast_link_limits  # noqa: E402
 from control.scenarios.evaluate import named_profile  # noqa: E402
 from control.scenarios.perception_model import PerceptionParams  # noqa: E402
 from control.scenarios.suite import RunConfig, make_specs, run_scenario  # noqa: E402
-from hri.messages import BodyRegion  # noqa: E402
+from hri.core.messages import BodyRegion  # noqa: E402
 
 FloatArray = np.ndarray
 

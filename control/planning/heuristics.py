@@ -508,7 +508,7 @@ def make_heuristic(name: HeuristicName, task: StripsTask) -> Heuristic:
         if available():
             return CompiledLMCut(task)
     if name not in table:
-        from hri.errors import ConfigError, choices
+        from hri.core.errors import ConfigError, choices
 
         raise ConfigError(f"unknown heuristic {name!r}; accepted: {choices(HEURISTICS)}")
     return table[name](task)  # type: ignore[call-arg]

@@ -35,7 +35,7 @@ class BlockLayout:
     slots: int = 17
 
     def __post_init__(self) -> None:
-        from hri.errors import ConfigError
+        from hri.core.errors import ConfigError
 
         if self.block_size <= 0 or self.slot_pitch < self.block_size or self.slots < 1:
             raise ConfigError(f"block layout needs block_size > 0, slot_pitch >= block_size "

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Final
 
-from hri.errors import InputDataError, choices
+from hri.core.errors import InputDataError, choices
 
 ACCEPTED_REQUIREMENTS: Final = (":strips", ":typing")
 ROOT_TYPE: Final = "object"

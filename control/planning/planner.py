@@ -21,7 +21,7 @@ from control.planning.search import (
 )
 from control.planning.task import StripsTask
 from control.planning.validate import validate_plan
-from hri.errors import ConfigError, choices
+from hri.core.errors import ConfigError, choices
 
 
 @dataclass(frozen=True)

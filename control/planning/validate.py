@@ -9,7 +9,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from control.planning.pddl import Atom, Domain, Problem
-from hri.errors import HriError, choices
+from hri.core.errors import HriError, choices
 
 
 class PlanInvalidError(HriError):

@@ -23,7 +23,7 @@ from numpy.typing import NDArray
 from control.proofs.obligation import Claim, Obligation, Replay, Vars
 from control.proofs.planar_fk import PlanarArm, fk_polynomial
 from control.proofs.taylor import TaylorPolynomial, TrigApproximation, trig_approximation
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 
 def _q(x: Fraction) -> Any:

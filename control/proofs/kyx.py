@@ -15,7 +15,7 @@ from typing import Any
 import z3
 
 from control import model
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 # Binding strength; higher binds tighter.
 _PREC = {"<->": 0, "->": 1, "|": 2, "&": 3, "!": 4, "cmp": 5, "+": 6, "*": 7, "neg": 8,

@@ -15,7 +15,7 @@ from typing import Any, Literal
 
 import z3
 
-from hri.errors import ConfigError, HriError
+from hri.core.errors import ConfigError, HriError
 
 Verdict = Literal["proved", "counterexample", "unknown"]
 # "nlsat": Z3's complete procedure for nonlinear real arithmetic (the default);

@@ -18,7 +18,7 @@ from numpy.typing import NDArray
 
 from control.proofs.taylor import UNIT_ROUNDOFF, TrigApproximation, _round_up, trig_approximation
 from control.robot import Robot
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 
 @dataclass(frozen=True)

@@ -10,7 +10,7 @@ import importlib
 from collections.abc import Iterable, Sequence
 
 from control.proofs.obligation import Obligation
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 # Modules whose ``obligations()`` make up the built-in table; keep in reading order.
 PROVIDERS: tuple[str, ...] = (

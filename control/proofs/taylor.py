@@ -27,7 +27,7 @@ from fractions import Fraction
 from functools import cached_property
 from typing import Any, Literal, TypeVar
 
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 TrigName = Literal["sin", "cos"]
 TRIG_NAMES: tuple[TrigName, ...] = ("sin", "cos")

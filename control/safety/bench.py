@@ -18,8 +18,8 @@ from control.safety.heatmap import OccupancyParams, build_safety_map, occupancy_
 from control.safety.hitboxes import HitboxModel
 from control.safety.limits import HriRule, SafetyScene, arm_scene, decide
 from control.safety.pairs import SafetyParams
-from hri.bench.stats import summarize
-from hri.messages import Skeleton3D
+from hri.core.messages import Skeleton3D
+from hri.core.stats import summarize
 
 # A standing person 0.8 m in front of the base, right arm reaching forward (COCO-18, world).
 _STANDING = np.array([

@@ -30,8 +30,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-from hri.errors import ConfigError
-from hri.messages import N_KEYPOINTS, Skeleton3D
+from hri.core.errors import ConfigError
+from hri.core.messages import N_KEYPOINTS, Skeleton3D
 
 FloatArray = NDArray[np.float64]
 
@@ -72,7 +72,7 @@ class UncertaintyCalibration:
 
     k_sigma: the hitbox model's k (covariances are written as (bound / k)²); position_*:
     floor [m], factor, fallback [m] (the bound where no std is reported); velocity_*: the same
-    in m/s. Arrays (18,) in `hri.messages.KEYPOINT_NAMES` order (a scalar broadcasts).
+    in m/s. Arrays (18,) in `hri.core.messages.KEYPOINT_NAMES` order (a scalar broadcasts).
     source: where the figures come from (for logs and result files).
     """
 

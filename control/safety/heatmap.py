@@ -20,8 +20,8 @@ from numpy.typing import NDArray
 
 from control.safety.hitboxes import HitboxArrays
 from control.safety.pairs import SafetyParams, hitbox_limits
-from hri.errors import ConfigError, choices
-from hri.messages import BodyRegion, SafetyMap
+from hri.core.errors import ConfigError, choices
+from hri.core.messages import BodyRegion, SafetyMap
 
 FloatArray = NDArray[np.float64]
 FloorMethod = Literal["ransac", "z"]

@@ -25,8 +25,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-from hri.errors import ConfigError
-from hri.messages import (
+from hri.core.errors import ConfigError
+from hri.core.messages import (
     N_KEYPOINTS,
     SPEED_BOUND_RTOL,
     BodyRegion,
@@ -36,14 +36,22 @@ from hri.messages import (
     SkeletonSet,
     implied_speed_bound,
 )
+from hri.core.skeleton import (
+    L_HAND_TIP,
+    MID_EAR,
+    MID_HIP,
+    MIDPOINTS,
+    N_EXTENDED,
+    R_HAND_TIP,
+    TIPS,
+    VIRTUAL_PARENTS,
+)
+from hri.core.skeleton import CocoPart as P
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 BoolArray = NDArray[np.bool_]
 
-# Extended keypoints: the 18 COCO points, then virtual points derived from them.
-MID_HIP, MID_EAR, R_HAND_TIP, L_HAND_TIP = 18, 19, 20, 21
-N_EXTENDED = 22
 HAND_EXTRAPOLATION = 0.75
 """Hand tip = wrist + 0.75·(wrist − elbow): hand length ≈ 0.7–0.75 of forearm length."""
 UNMEASURED_SPEED_BOUND = 2.0
@@ -74,13 +82,18 @@ class BodyDimensions:
     lower_leg: float = 0.07   # calf circumference ~0.41
     foot: float = 0.22        # sphere at the ankle: toes up to ~0.22 ahead of it
     bones: tuple[tuple[int, int, float], ...] = field(default=(
-        (0, 1, 0.30), (0, 14, 0.06), (0, 15, 0.06), (14, 15, 0.09), (14, 16, 0.12),
-        (15, 17, 0.12), (16, 17, 0.18), (0, 16, 0.15), (0, 17, 0.15), (1, 16, 0.25),
-        (1, 17, 0.25), (1, 2, 0.26), (1, 5, 0.26), (2, 5, 0.48), (2, 3, 0.40), (3, 4, 0.33),
-        (5, 6, 0.40), (6, 7, 0.33), (1, 8, 0.65), (1, 11, 0.65), (2, 8, 0.65), (5, 11, 0.65),
-        (8, 11, 0.32), (8, 9, 0.55), (9, 10, 0.53), (11, 12, 0.55), (12, 13, 0.53),
-        (MID_HIP, 8, 0.16), (MID_HIP, 11, 0.16), (MID_EAR, 16, 0.09), (MID_EAR, 17, 0.09),
-        (R_HAND_TIP, 4, 0.25), (L_HAND_TIP, 7, 0.25),
+        (P.NOSE, P.NECK, 0.30), (P.NOSE, P.R_EYE, 0.06), (P.NOSE, P.L_EYE, 0.06),
+        (P.R_EYE, P.L_EYE, 0.09), (P.R_EYE, P.R_EAR, 0.12), (P.L_EYE, P.L_EAR, 0.12),
+        (P.R_EAR, P.L_EAR, 0.18), (P.NOSE, P.R_EAR, 0.15), (P.NOSE, P.L_EAR, 0.15),
+        (P.NECK, P.R_EAR, 0.25), (P.NECK, P.L_EAR, 0.25), (P.NECK, P.R_SHOULDER, 0.26),
+        (P.NECK, P.L_SHOULDER, 0.26), (P.R_SHOULDER, P.L_SHOULDER, 0.48),
+        (P.R_SHOULDER, P.R_ELBOW, 0.40), (P.R_ELBOW, P.R_WRIST, 0.33),
+        (P.L_SHOULDER, P.L_ELBOW, 0.40), (P.L_ELBOW, P.L_WRIST, 0.33),
+        (P.NECK, P.R_HIP, 0.65), (P.NECK, P.L_HIP, 0.65), (P.R_SHOULDER, P.R_HIP, 0.65),
+        (P.L_SHOULDER, P.L_HIP, 0.65), (P.R_HIP, P.L_HIP, 0.32), (P.R_HIP, P.R_KNEE, 0.55),
+        (P.R_KNEE, P.R_ANKLE, 0.53), (P.L_HIP, P.L_KNEE, 0.55), (P.L_KNEE, P.L_ANKLE, 0.53),
+        (MID_HIP, P.R_HIP, 0.16), (MID_HIP, P.L_HIP, 0.16), (MID_EAR, P.R_EAR, 0.09),
+        (MID_EAR, P.L_EAR, 0.09), (R_HAND_TIP, P.R_WRIST, 0.25), (L_HAND_TIP, P.L_WRIST, 0.25),
     ))
 
     def __post_init__(self) -> None:
@@ -97,26 +110,26 @@ class BodyDimensions:
 
 # (endpoint a, endpoint b, region, BodyDimensions attribute for the radius); 20 hitboxes.
 LAYOUT: tuple[tuple[int, int, BodyRegion, str], ...] = (
-    (16, 17, BodyRegion.HEAD, "head"),
-    (0, 0, BodyRegion.FACE, "face"),
-    (14, 15, BodyRegion.EYES, "eyes"),
-    (1, MID_EAR, BodyRegion.NECK, "neck"),
-    (1, MID_HIP, BodyRegion.TORSO, "trunk_core"),
-    (2, 8, BodyRegion.TORSO, "trunk_side"),
-    (5, 11, BodyRegion.TORSO, "trunk_side"),
-    (2, 5, BodyRegion.TORSO, "shoulders"),
-    (2, 3, BodyRegion.UPPER_ARM, "upper_arm"),
-    (5, 6, BodyRegion.UPPER_ARM, "upper_arm"),
-    (3, 4, BodyRegion.FOREARM, "forearm"),
-    (6, 7, BodyRegion.FOREARM, "forearm"),
-    (4, R_HAND_TIP, BodyRegion.HAND, "hand"),
-    (7, L_HAND_TIP, BodyRegion.HAND, "hand"),
-    (8, 9, BodyRegion.THIGH, "thigh"),
-    (11, 12, BodyRegion.THIGH, "thigh"),
-    (9, 10, BodyRegion.LOWER_LEG, "lower_leg"),
-    (12, 13, BodyRegion.LOWER_LEG, "lower_leg"),
-    (10, 10, BodyRegion.FOOT, "foot"),
-    (13, 13, BodyRegion.FOOT, "foot"),
+    (P.R_EAR, P.L_EAR, BodyRegion.HEAD, "head"),
+    (P.NOSE, P.NOSE, BodyRegion.FACE, "face"),
+    (P.R_EYE, P.L_EYE, BodyRegion.EYES, "eyes"),
+    (P.NECK, MID_EAR, BodyRegion.NECK, "neck"),
+    (P.NECK, MID_HIP, BodyRegion.TORSO, "trunk_core"),
+    (P.R_SHOULDER, P.R_HIP, BodyRegion.TORSO, "trunk_side"),
+    (P.L_SHOULDER, P.L_HIP, BodyRegion.TORSO, "trunk_side"),
+    (P.R_SHOULDER, P.L_SHOULDER, BodyRegion.TORSO, "shoulders"),
+    (P.R_SHOULDER, P.R_ELBOW, BodyRegion.UPPER_ARM, "upper_arm"),
+    (P.L_SHOULDER, P.L_ELBOW, BodyRegion.UPPER_ARM, "upper_arm"),
+    (P.R_ELBOW, P.R_WRIST, BodyRegion.FOREARM, "forearm"),
+    (P.L_ELBOW, P.L_WRIST, BodyRegion.FOREARM, "forearm"),
+    (P.R_WRIST, R_HAND_TIP, BodyRegion.HAND, "hand"),
+    (P.L_WRIST, L_HAND_TIP, BodyRegion.HAND, "hand"),
+    (P.R_HIP, P.R_KNEE, BodyRegion.THIGH, "thigh"),
+    (P.L_HIP, P.L_KNEE, BodyRegion.THIGH, "thigh"),
+    (P.R_KNEE, P.R_ANKLE, BodyRegion.LOWER_LEG, "lower_leg"),
+    (P.L_KNEE, P.L_ANKLE, BodyRegion.LOWER_LEG, "lower_leg"),
+    (P.R_ANKLE, P.R_ANKLE, BodyRegion.FOOT, "foot"),
+    (P.L_ANKLE, P.L_ANKLE, BodyRegion.FOOT, "foot"),
 )
 
 
@@ -376,12 +389,12 @@ def _extended(skeleton: Skeleton3D, k_sigma: float, velocity_sigma: float
     valid = np.zeros(N_EXTENDED, dtype=bool)
     p[:N_KEYPOINTS], v[:N_KEYPOINTS] = kp, vel
     sig[:N_KEYPOINTS], valid[:N_KEYPOINTS] = sig18, valid18
-    for out, a, b in ((MID_HIP, 8, 11), (MID_EAR, 16, 17)):
+    for out, a, b in MIDPOINTS:
         p[out], v[out] = (kp[a] + kp[b]) / 2, (vel[a] + vel[b]) / 2
         sig[out] = max(sig18[a], sig18[b])
         valid[out] = valid18[a] and valid18[b]
     e = HAND_EXTRAPOLATION
-    for out, wrist, elbow in ((R_HAND_TIP, 4, 3), (L_HAND_TIP, 7, 6)):
+    for out, wrist, elbow in TIPS:
         p[out] = kp[wrist] + e * (kp[wrist] - kp[elbow])
         v[out] = vel[wrist] + e * (vel[wrist] - vel[elbow])
         sig[out] = (1 + e) * sig18[wrist] + e * sig18[elbow]
@@ -392,9 +405,9 @@ def _extended(skeleton: Skeleton3D, k_sigma: float, velocity_sigma: float
         veig = np.linalg.eigvalsh(0.5 * (vcov + np.swapaxes(vcov, 1, 2)))
         vs18 = np.sqrt(np.maximum(veig[:, -1], 0.0))
         vsig[:N_KEYPOINTS] = vs18
-        for out, a, b in ((MID_HIP, 8, 11), (MID_EAR, 16, 17)):
+        for out, a, b in MIDPOINTS:
             vsig[out] = max(vs18[a], vs18[b])
-        for out, wrist, elbow in ((R_HAND_TIP, 4, 3), (L_HAND_TIP, 7, 6)):
+        for out, wrist, elbow in TIPS:
             vsig[out] = (1 + e) * vs18[wrist] + e * vs18[elbow]
     return p, v, sig, valid, vsig
 
@@ -404,11 +417,11 @@ def _extend_held(extra18: FloatArray, pos18: BoolArray) -> tuple[FloatArray, Boo
     extra = np.zeros(N_EXTENDED)
     pos = np.zeros(N_EXTENDED, dtype=bool)
     extra[:N_KEYPOINTS], pos[:N_KEYPOINTS] = extra18, pos18
-    for out, a, b in ((MID_HIP, 8, 11), (MID_EAR, 16, 17)):
+    for out, a, b in MIDPOINTS:
         extra[out] = max(extra18[a], extra18[b])
         pos[out] = pos18[a] or pos18[b]
     e = HAND_EXTRAPOLATION
-    for out, wrist, elbow in ((R_HAND_TIP, 4, 3), (L_HAND_TIP, 7, 6)):
+    for out, wrist, elbow in TIPS:
         extra[out] = (1 + e) * extra18[wrist] + e * extra18[elbow]
         pos[out] = pos18[wrist] or pos18[elbow]
     return extra, pos
@@ -421,7 +434,7 @@ def keypoint_accels(region_accels: FloatArray) -> FloatArray:
     counts for every hitbox of `LAYOUT` it is an endpoint of, directly or through a virtual
     point (mid-hip, mid-ear, hand tips).
     """
-    parents = {MID_HIP: (8, 11), MID_EAR: (16, 17), R_HAND_TIP: (4, 3), L_HAND_TIP: (7, 6)}
+    parents: dict[int, tuple[int, ...]] = dict(VIRTUAL_PARENTS)
     out = np.zeros(N_KEYPOINTS)
     for a, b, region, _ in LAYOUT:
         for point in (a, b):

@@ -32,8 +32,8 @@ from control.safety.pairs import (
     prepare,
 )
 from control.safety.separation import iso13855_speed, max_link_speed
-from hri.errors import ConfigError, choices
-from hri.messages import SafetyMap, SpeedCommand, SpeedLimits
+from hri.core.errors import ConfigError, choices
+from hri.core.messages import SafetyMap, SpeedCommand, SpeedLimits
 
 FloatArray = NDArray[np.float64]
 

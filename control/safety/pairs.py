@@ -26,7 +26,7 @@ from control.safety.separation import (
     max_link_speed,
     protective_separation,
 )
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 FloatArray = NDArray[np.float64]
 

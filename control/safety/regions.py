@@ -16,8 +16,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from hri.errors import ConfigError, choices
-from hri.messages import BodyRegion
+from hri.core.errors import ConfigError, choices
+from hri.core.messages import BodyRegion
 
 DEFAULT_TABLE_PATH = Path(__file__).with_name("regions.toml")
 

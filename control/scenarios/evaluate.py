@@ -15,7 +15,7 @@ import argparse
 import time
 from typing import TYPE_CHECKING, Any
 
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 if TYPE_CHECKING:
     from control.scenarios.perception_profile import PerceptionProfile

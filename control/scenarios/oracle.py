@@ -34,12 +34,7 @@ from control.kinematics import link_segments
 from control.robot import Robot
 from control.safety.hitboxes import (
     HAND_EXTRAPOLATION,
-    L_HAND_TIP,
     LAYOUT,
-    MID_EAR,
-    MID_HIP,
-    N_EXTENDED,
-    R_HAND_TIP,
     BodyDimensions,
     HitboxArrays,
 )
@@ -47,7 +42,8 @@ from control.safety.limits import link_speeds
 from control.safety.pairs import SafetyParams, closing_model, pair_geometry
 from control.safety.separation import protective_separation
 from control.scenarios.people import PersonMotion
-from hri.messages import BodyRegion
+from hri.core.messages import BodyRegion
+from hri.core.skeleton import MIDPOINTS, N_EXTENDED, TIPS
 
 FloatArray = NDArray[np.float64]
 
@@ -127,11 +123,11 @@ def _extend(x: FloatArray) -> FloatArray:
     """(N, 18, 3) keypoints (or velocities: the map is linear) → (N, 22, 3) extended points."""
     out = np.zeros((x.shape[0], N_EXTENDED, 3))
     out[:, :18] = x
-    out[:, MID_HIP] = 0.5 * (x[:, 8] + x[:, 11])
-    out[:, MID_EAR] = 0.5 * (x[:, 16] + x[:, 17])
+    for point, a, b in MIDPOINTS:
+        out[:, point] = 0.5 * (x[:, a] + x[:, b])
     e = HAND_EXTRAPOLATION
-    out[:, R_HAND_TIP] = x[:, 4] + e * (x[:, 4] - x[:, 3])
-    out[:, L_HAND_TIP] = x[:, 7] + e * (x[:, 7] - x[:, 6])
+    for point, wrist, elbow in TIPS:
+        out[:, point] = x[:, wrist] + e * (x[:, wrist] - x[:, elbow])
     return out
 
 

@@ -26,8 +26,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from control.safety.hitboxes import HAND_EXTRAPOLATION
-from hri.errors import ConfigError, InputDataError
-from hri.messages import N_KEYPOINTS
+from hri.core.errors import ConfigError, InputDataError
+from hri.core.messages import N_KEYPOINTS
 
 FloatArray = NDArray[np.float64]
 

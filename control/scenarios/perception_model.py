@@ -47,8 +47,8 @@ from control.scenarios.perception_profile import (
     sample_frames,
     sample_latencies,
 )
-from hri.errors import ConfigError
-from hri.messages import N_KEYPOINTS, Skeleton3D
+from hri.core.errors import ConfigError
+from hri.core.messages import N_KEYPOINTS, Skeleton3D
 
 FloatArray = NDArray[np.float64]
 VelocityModel = Literal["profile", "parametric"]

@@ -57,8 +57,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from control.safety.calibration import UncertaintyCalibration, calibrated_bounds
-from hri.errors import InputDataError
-from hri.messages import KEYPOINT_NAMES, N_KEYPOINTS
+from hri.core.errors import InputDataError
+from hri.core.messages import KEYPOINT_NAMES, N_KEYPOINTS
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]

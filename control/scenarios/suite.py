@@ -61,7 +61,7 @@ from control.scenarios.perception_model import (
     observe,
 )
 from control.scenarios.task import PickPlaceTask, pick_place_task
-from hri.errors import ConfigError, choices
+from hri.core.errors import ConfigError, choices
 
 FloatArray = NDArray[np.float64]
 

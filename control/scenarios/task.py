@@ -21,7 +21,7 @@ from control.multi import ControllerParams, check_parallel_path
 from control.robot import Robot
 from control.robots import get_robot
 from control.scenarios.people import TABLE_Z
-from hri.errors import UnreachableError
+from hri.core.errors import UnreachableError
 
 FloatArray = NDArray[np.float64]
 

@@ -37,7 +37,7 @@ from control.planning.moves import TABLE, BlockLayout, Configuration
 from control.robot import FloatArray, Robot
 from control.sim.mjcf import SceneExtras, build_mjcf
 from control.sim.simulation import Simulation
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 # Contact bit of blocks and table: disjoint from the arm's (1), people's (2) and floor's (4).
 BLOCK_BIT = 8

@@ -31,7 +31,7 @@ import numpy as np
 
 from control.kinematics import chain
 from control.robot import FloatArray, Robot
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 ARM_BIT = 1
 PERSON_BIT = 2

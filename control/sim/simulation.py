@@ -45,7 +45,7 @@ import numpy as np
 
 from control.robot import FloatArray, Robot
 from control.sim.mjcf import PARKED_Z, SceneExtras, build_mjcf
-from hri.errors import ConfigError, InputDataError, SimulationError
+from hri.core.errors import ConfigError, InputDataError, SimulationError
 
 ContactOther = Literal["person", "floor"]
 ArmMotion = Literal["computed_torque", "prescribed"]

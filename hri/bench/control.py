@@ -85,7 +85,7 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     from control.robots import get_robot
     from control.safety.bench import human_aware_cycle
     from control.sim import Simulation
-    from hri.bench.stats import summarize
+    from hri.core.stats import summarize
 
     robot = get_robot(args.robot)
     rng = np.random.default_rng(args.seed)

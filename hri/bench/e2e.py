@@ -38,7 +38,7 @@ from typing import Any
 
 import numpy as np
 
-from hri.bench.stats import summarize
+from hri.core.stats import summarize
 
 STAGES = ("frame_age", "perception", "safety", "to_controller", "to_arm")
 

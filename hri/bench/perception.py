@@ -21,7 +21,7 @@ from typing import Any
 
 import numpy as np
 
-from hri.bench.stats import summarize
+from hri.core.stats import summarize
 
 TARGET_RATE_HZ = 30.0
 TARGET_P99_MS = 60.0

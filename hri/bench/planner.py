@@ -156,7 +156,7 @@ def _selected(benchmarks: Path, wanted: list[str] | None) -> list[tuple[str, Pat
 
 def run(args: argparse.Namespace) -> dict[str, Any]:
     """Run every selected task with both planners (and the optimal column); JSON-ready."""
-    from hri.errors import ConfigError
+    from hri.core.errors import ConfigError
 
     if not (args.benchmarks / DOMAINS[0]).is_dir():
         raise ConfigError(f"benchmark folder {args.benchmarks} has no {DOMAINS[0]}/; pass "

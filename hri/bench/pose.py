@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from hri.bench.stats import summarize
+from hri.core.stats import summarize
 
 FRAMES_DIR = Path(__file__).resolve().parents[2] / "tests" / "data" / "pose2sim"
 

@@ -25,8 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from hri.bench.stats import summarize
-from hri.messages import (
+from hri.core.messages import (
     N_KEYPOINTS,
     BodyRegion,
     Heartbeat,
@@ -38,6 +37,7 @@ from hri.messages import (
     SkeletonSet,
     SpeedCommand,
 )
+from hri.core.stats import summarize
 from hri.transport.keys import Topic
 
 RECEIVER = "bench-receiver"

@@ -8,7 +8,7 @@ import json
 import re
 from pathlib import Path
 
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 
 def _board(text: str) -> tuple[int, int]:

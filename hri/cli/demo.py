@@ -41,7 +41,7 @@ def run(args: argparse.Namespace) -> int:
     cfg = load_cell_config(args.config) if args.config is not None else None
     frames = DEMO_FRAMES if args.frames is None else args.frames
     if frames < 1:
-        from hri.errors import ConfigError
+        from hri.core.errors import ConfigError
 
         raise ConfigError(f"--frames is {frames}; it must be >= 1")
     rrd = None if args.no_rerun or args.rerun_spawn or args.rerun_serve else args.rerun

@@ -14,7 +14,7 @@ import sys
 from collections.abc import Callable, Sequence
 
 from hri import __version__
-from hri.errors import HriError
+from hri.core.errors import HriError
 
 # One line per subcommand module; keep sorted.
 COMMANDS: tuple[str, ...] = (

@@ -39,7 +39,7 @@ def run(args: argparse.Namespace) -> int:
     os.environ.setdefault("RERUN_ANALYTICS", "0")
     from dataclasses import replace
 
-    from hri.errors import ConfigError
+    from hri.core.errors import ConfigError
     from hri.pipeline.config import CellConfig, load_cell_config
     from hri.pipeline.replay import Scene, run_replay
     from hri.viz.sink import RerunSink

@@ -54,7 +54,7 @@ def run(args: argparse.Namespace) -> int:
     from control.multi import check_mode
     from control.robots import get_robot
     from control.tasks import ReachConfig, run_reach
-    from hri.errors import ConfigError
+    from hri.core.errors import ConfigError
 
     robot = get_robot(args.robot)
     if not 0.0 < args.brake_fault <= 1.0:

@@ -27,7 +27,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 DEFAULT_TICKS = 1200
 """Source frames played by default (20 s of the 60 fps recording: 200 frames at every = 6)."""

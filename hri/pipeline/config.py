@@ -15,7 +15,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal, TypeVar, get_args
 
-from hri.errors import ConfigError, choices
+from hri.core.errors import ConfigError, choices
 from hri.transport.config import TransportConfig, from_table
 
 REPO_ROOT = Path(__file__).resolve().parents[2]

@@ -12,7 +12,7 @@ from typing import Generic, TypeVar
 
 import numpy as np
 
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 M = TypeVar("M")
 

@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 
 from control.loop import TimeTriggeredLoop
-from hri.errors import ConfigError, choices
+from hri.core.errors import ConfigError, choices
 from hri.pipeline.config import NODE_NAMES, CellConfig
 from hri.pipeline.memory import HeapTrimmer, limit_arenas
 from hri.pipeline.nodes.controller import ControllerNode

@@ -17,7 +17,7 @@ import math
 from collections.abc import Callable
 from pathlib import Path
 
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 M_ARENA_MAX = -8  # glibc <malloc.h> mallopt parameter number
 

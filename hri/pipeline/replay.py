@@ -26,8 +26,8 @@ import numpy as np
 from control.robot import Robot
 from control.safety.hitboxes import HitboxArrays
 from control.scenarios.oracle import Oracle
-from hri.errors import HriError
-from hri.messages import ArmState
+from hri.core.errors import HriError
+from hri.core.messages import ArmState
 from hri.pipeline.config import CellConfig
 from hri.pipeline.nodes.controller import ControllerNode, ControlOutcome
 from hri.pipeline.nodes.perception import PerceptionNode, PerceptionResult, make_detector

@@ -17,8 +17,8 @@ from numpy.typing import NDArray
 from control.robot import Robot
 from control.robots import get_robot
 from control.safety.hitboxes import HitboxArrays, HitboxModel
-from hri.errors import InputDataError
-from hri.messages import KEYPOINT_NAMES, Skeleton3D
+from hri.core.errors import InputDataError
+from hri.core.messages import KEYPOINT_NAMES, Skeleton3D
 from hri.pipeline.config import RobotConfig
 from perception.recording import TRC_TO_COCO18, Recording
 

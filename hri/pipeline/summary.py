@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from hri.bench.stats import summarize
+from hri.core.stats import summarize
 
 
 def percentiles_ms(samples_s: list[float] | np.ndarray) -> dict[str, float]:

@@ -24,7 +24,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from hri.errors import HriError
+from hri.core.errors import HriError
 from hri.pipeline.config import CellConfig, NodeName
 from hri.pipeline.live import HUB_ENV, ORIGIN_ENV
 from hri.transport.config import TransportConfig

@@ -15,7 +15,7 @@ from numpy.typing import NDArray
 
 from control.planning.domains import BLOCKS_DOMAIN
 from control.robot import Robot
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 from hri.pipeline.config import TaskConfig
 
 FloatArray = NDArray[np.float64]

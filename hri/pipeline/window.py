@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 
 class SampleWindow:

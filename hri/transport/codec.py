@@ -26,7 +26,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from hri.messages import (
+from hri.core.messages import (
     MAX_FRAME_ID_LEN,
     N_KEYPOINTS,
     SCHEMA_VERSION,

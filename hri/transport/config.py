@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Literal, get_args
 
-from hri.errors import ConfigError, choices
+from hri.core.errors import ConfigError, choices
 from hri.transport.codec import DEFAULT_MAX_BYTES
 from hri.transport.keys import Topic, cell_prefix, check_name, key_expr
 

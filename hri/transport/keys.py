@@ -5,8 +5,8 @@ from __future__ import annotations
 import enum
 import re
 
-from hri.errors import ConfigError
-from hri.messages import (
+from hri.core.errors import ConfigError
+from hri.core.messages import (
     ArmState,
     Heartbeat,
     HitboxSet,

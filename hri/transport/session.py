@@ -25,8 +25,8 @@ from typing import Any, Generic, Literal, TypeVar, overload
 import numpy as np
 import zenoh
 
-from hri.errors import ConfigError, HriError
-from hri.messages import (
+from hri.core.errors import ConfigError, HriError
+from hri.core.messages import (
     REJECT_REASONS,
     ArmState,
     Heartbeat,

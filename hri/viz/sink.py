@@ -30,8 +30,9 @@ from control.kinematics import link_segments
 from control.robot import Robot
 from control.safety.hitboxes import HitboxArrays
 from control.safety.pairs import pair_geometry
-from hri.errors import ConfigError
-from hri.messages import ArmState, BodyRegion, HitboxSet, SafetyMap
+from hri.core.errors import ConfigError
+from hri.core.messages import ArmState, BodyRegion, HitboxSet, SafetyMap
+from hri.core.skeleton import TREE_LIMBS
 from hri.pipeline.nodes.controller import ControlOutcome
 from hri.pipeline.nodes.perception import PerceptionResult
 from hri.pipeline.nodes.source import SourceItem
@@ -52,8 +53,6 @@ REGION_COLOURS: dict[BodyRegion, tuple[int, int, int]] = {
     BodyRegion.LOWER_LEG: (110, 70, 200), BodyRegion.FOOT: (80, 80, 160),
     BodyRegion.UNKNOWN: (128, 128, 128),
 }
-LIMBS = ((0, 1), (1, 2), (2, 3), (3, 4), (1, 5), (5, 6), (6, 7), (1, 8), (8, 9), (9, 10),
-         (1, 11), (11, 12), (12, 13), (0, 14), (14, 16), (0, 15), (15, 17))
 
 
 def _capsule_pose(p0: FloatArray, p1: FloatArray) -> tuple[FloatArray, FloatArray]:
@@ -200,7 +199,7 @@ class RerunSink:
             self.rec.log(f"cameras/{name}/keypoints", rr.Points2D(
                 pts[ok], radii=2.0, colors=[(255, 255, 0)] * int(ok.sum())))
         for sk in result.skeletons.skeletons:
-            strips = [sk.keypoints[[a, b]] for a, b in LIMBS if sk.valid[a] and sk.valid[b]]
+            strips = [sk.keypoints[[a, b]] for a, b in TREE_LIMBS if sk.valid[a] and sk.valid[b]]
             self.rec.log("world/people/skeleton", rr.LineStrips3D(strips, radii=0.01))
 
     def on_control(self, now_s: float, outcome: ControlOutcome) -> None:

@@ -12,7 +12,7 @@ from typing import Any, ClassVar, Literal
 
 import numpy as np
 
-from hri.errors import InputDataError, choices
+from hri.core.errors import InputDataError, choices
 from perception.pose.skeleton import N_HEATMAPS, N_PAF_CHANNELS, NET_STRIDE
 
 WEIGHTS_DIR = Path(__file__).resolve().parents[1] / "weights"

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from hri.errors import InputDataError
+from hri.core.errors import InputDataError
 from perception.pose.skeleton import (
     LIMB_PAF_CHANNELS,
     LIMBS,

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from hri.errors import InputDataError
+from hri.core.errors import InputDataError
 from perception.pose.backend import PoseBackend, check_image
 from perception.pose.decode import DecodeParams, PersonParts, decode
 from perception.pose.skeleton import (

@@ -16,7 +16,7 @@ from typing import Any, Literal
 
 import numpy as np
 
-from hri.errors import InputDataError
+from hri.core.errors import InputDataError
 
 INPUT_NAME = "image"
 HEATMAP_OUTPUT = "Openpose/MConv_Stage6_L2_5_pointwise/BatchNorm/FusedBatchNorm"

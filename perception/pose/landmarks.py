@@ -30,7 +30,7 @@ import cv2
 import numpy as np
 from numpy.typing import NDArray
 
-from hri.errors import InputDataError, choices
+from hri.core.errors import InputDataError, choices
 from perception.pose.backend import WEIGHTS_DIR, Precision, check_image, compile_cpu_model
 from perception.pose.skeleton import N_PARTS, CocoPart
 

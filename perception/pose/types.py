@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from hri.errors import InputDataError
+from hri.core.errors import InputDataError
 from perception.pose.skeleton import N_PARTS
 
 

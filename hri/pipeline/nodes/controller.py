@@ -28,7 +28,7 @@ from control.robot import Robot
 from control.safety.hitboxes import HitboxArrays
 from control.safety.limits import SafetyScene, SpeedDecision, decide, link_speeds, make_rule
 from control.safety.pairs import SafetyParams
-from hri.messages import ArmState, BodyRegion, HitboxSet, SpeedCommand
+from hri.core.messages import ArmState, BodyRegion, HitboxSet, SpeedCommand
 from hri.pipeline.config import SafetyConfig
 from hri.pipeline.nodes.lockstep import pull
 from hri.pipeline.window import SampleWindow

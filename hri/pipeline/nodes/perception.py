@@ -19,8 +19,8 @@ from typing import TYPE_CHECKING, ClassVar
 import numpy as np
 from numpy.typing import NDArray
 
-from hri.errors import ConfigError, InputDataError
-from hri.messages import N_KEYPOINTS, Skeleton3D, SkeletonSet
+from hri.core.errors import ConfigError, InputDataError
+from hri.core.messages import N_KEYPOINTS, Skeleton3D, SkeletonSet
 from hri.pipeline.config import PerceptionConfig
 from hri.pipeline.nodes.source import SourceItem
 from hri.transport.keys import Topic

@@ -20,8 +20,8 @@ from control.safety.heatmap import build_safety_map
 from control.safety.hitboxes import HitboxArrays, HitboxModel, KeypointHold, keypoint_accels
 from control.safety.pairs import SafetyParams
 from control.safety.regions import load_regions
-from hri.errors import ConfigError, InputDataError
-from hri.messages import HitboxSet, SafetyMap, SkeletonSet, implied_speed_bound
+from hri.core.errors import ConfigError, InputDataError
+from hri.core.messages import HitboxSet, SafetyMap, SkeletonSet, implied_speed_bound
 from hri.pipeline.config import CellConfig, SafetyConfig
 from hri.pipeline.nodes.lockstep import pull
 from hri.pipeline.window import SampleWindow

@@ -36,7 +36,7 @@ from control.safety.hitboxes import HitboxArrays
 from control.safety.pairs import pair_geometry
 from control.scenarios.oracle import ARM_MOTION, Oracle, arm_link_speeds
 from control.sim import Simulation
-from hri.messages import ArmState, SpeedCommand
+from hri.core.messages import ArmState, SpeedCommand
 from hri.pipeline.config import ControllerConfig
 from hri.pipeline.nodes.lockstep import pull
 from hri.pipeline.task import WaypointCycle

@@ -19,7 +19,7 @@ import cv2
 import numpy as np
 from numpy.typing import NDArray
 
-from hri.errors import ConfigError, InputDataError
+from hri.core.errors import ConfigError, InputDataError
 from hri.pipeline.config import LoopMode
 from perception.calibration import Rig
 from perception.recording import Recording, RigFrame, open_recording

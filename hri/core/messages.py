@@ -23,7 +23,7 @@ from typing import Any, ClassVar, Literal, TypeVar, get_args
 import numpy as np
 from numpy.typing import NDArray
 
-from hri.errors import InputDataError, choices
+from hri.core.errors import InputDataError, choices
 
 SCHEMA_VERSION = 2
 """Version 2 added the hitbox direction fields (v0, v1, speed_sigma, measured) and the
