@@ -96,7 +96,7 @@ def test_relative_paths_are_taken_from_the_file(tmp_path: Path) -> None:
 def test_velocity_sigma_reaches_the_hitboxes_speed_bound() -> None:
     import numpy as np
 
-    from control.robots import get_robot
+    from control.arm.robots import get_robot
     from hri.core.messages import Skeleton3D
     from hri.pipeline.nodes.safety import SafetyNode, safety_params
 

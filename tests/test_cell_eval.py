@@ -8,9 +8,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from control.scenarios.perception_profile import DEFAULT_PROFILE, load_profile
+from control.safety.profile import DEFAULT_PROFILE, load_profile
 from hri.core.errors import ConfigError
-from hri.pipeline.cell_eval import evaluate_cell, played_frames
+from hri.evaluation.cell import evaluate_cell, played_frames
 from hri.pipeline.config import DEFAULT_CELL_PROFILE, CellConfig, from_mapping, load_cell_config
 from hri.pipeline.nodes.safety import profile_mismatch, safety_calibration
 from hri.pipeline.nodes.source import SourceItem

@@ -30,7 +30,7 @@ def test_entry_point_runs_as_module() -> None:
 
 
 HEAVY = ("scipy", "cv2", "mujoco", "zenoh", "torch", "onnxruntime", "openvino",
-         "perception.people", "perception.evaluate", "hri.pipeline.replay")
+         "perception.people", "hri.evaluation.perception", "hri.pipeline.replay")
 
 
 def test_parser_build_imports_no_heavy_module() -> None:
@@ -42,8 +42,8 @@ def test_parser_build_imports_no_heavy_module() -> None:
 
 
 @pytest.mark.parametrize(("family", "member", "module_name", "option"), [
-    ("bench", "e2e", "hri.bench.e2e", "--seconds"),
-    ("eval", "perception", "perception.evaluate", "--backend"),
+    ("bench", "e2e", "hri.evaluation.bench.e2e", "--seconds"),
+    ("eval", "perception", "hri.evaluation.perception", "--backend"),
 ])
 def test_family_member_gets_its_options_and_help_when_chosen(
         capsys: pytest.CaptureFixture[str], family: str, member: str, module_name: str,

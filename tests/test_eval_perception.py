@@ -45,7 +45,7 @@ def test_eval_perception_rejects_unknown_view(capsys: pytest.CaptureFixture[str]
 def test_reference_velocity_is_the_central_difference_of_a_known_motion() -> None:
     import numpy as np
 
-    from perception.evaluate import reference_velocity
+    from hri.evaluation.perception import reference_velocity
 
     fps = 60.0
     t = np.arange(7) / fps

@@ -8,10 +8,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from control.human_aware import PathState
-from control.scenarios.suite import RunResult, aggregate, make_specs, run_scenario
+from control.safety.human_aware import PathState
 from hri.cli.main import main
 from hri.core.errors import ConfigError
+from hri.evaluation.scenarios.suite import RunResult, aggregate, make_specs, run_scenario
 
 # A leaner: walks up, leans the head in over the table twice, steps back and leaves at ~8 s.
 DANGEROUS = make_specs("dangerous", 1, 3, duration_s=12.0)[0]
@@ -102,7 +102,7 @@ def test_the_decision_period_option_reaches_the_suite(tmp_path: Path) -> None:
 def test_on_decision_sees_every_rule_decision_and_the_stops_it_causes() -> None:
     """`run_scenario(on_decision=...)` (tools/suite_stop_causes.py): one call per decision at
     the decision rate, and the decisions it reports are the ones that stopped the arm."""
-    from control.scenarios.suite import RunConfig
+    from hri.evaluation.scenarios.suite import RunConfig
 
     seen: list[tuple[float, float, bool]] = []
 

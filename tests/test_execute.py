@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from control.execute import execute_plan, pick_and_place_targets
-from control.kinematics import tool_pose
+from control.arm.kinematics import tool_pose
+from control.arm.robots import panda
 from control.planning import (
     Domain,
     PlanInvalidError,
@@ -20,8 +20,8 @@ from control.planning import (
     validate_plan,
 )
 from control.planning.domains import BLOCKS_DOMAIN as DOMAIN
-from control.robots import panda
 from control.sim.blocks import BlocksSimulation, cell_layout, read_configuration
+from control.tasks.execute import execute_plan, pick_and_place_targets
 
 # Three blocks on the table; goal: the tower c (bottom), b, a.
 PROBLEM = """

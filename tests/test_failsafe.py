@@ -14,7 +14,7 @@ import cv2
 import numpy as np
 import pytest
 
-from control.robots import get_robot
+from control.arm.robots import get_robot
 from control.safety.hitboxes import HitboxModel
 from hri.core.messages import ArmState, Skeleton3D, SkeletonSet
 from hri.pipeline.config import CellConfig, SafetyConfig

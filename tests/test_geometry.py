@@ -5,7 +5,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from control.geometry import (
+from control.arm.geometry import (
     all_pairs_gaps,
     capsule_gaps,
     segment_distance,

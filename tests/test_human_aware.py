@@ -8,7 +8,9 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from control.human_aware import (
+from control.arm.kinematics import link_segments
+from control.safety.hitboxes import HitboxArrays
+from control.safety.human_aware import (
     DECEL_GRID,
     GroupedDecider,
     LatencyAwareHriRule,
@@ -22,11 +24,9 @@ from control.human_aware import (
     rule_for,
     stop_decels,
 )
-from control.kinematics import link_segments
-from control.safety.hitboxes import HitboxArrays
 from control.safety.limits import HriRule, SafetyScene, SsmClassicRule, make_rule
 from control.safety.pairs import hitbox_limits, pair_geometry
-from control.scenarios.task import pick_place_task
+from control.tasks.pick_place import pick_place_task
 from hri.core.messages import BodyRegion
 
 T = 0.004

@@ -6,14 +6,14 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from control.joint import (
+from control.arm.robot import DHJoint
+from control.motion.joint import (
     JointLimits,
     check_kind,
     integrate,
     joint_accel,
 )
-from control.model import invariant, position_after, speed_after
-from control.robot import DHJoint
+from control.motion.model import invariant, position_after, speed_after
 from hri.core.errors import ConfigError
 
 KINDS = ("seed", "max-admissible")
@@ -168,7 +168,7 @@ def test_bad_config_messages() -> None:
 def test_limits_of_real_joints_revolute_and_prismatic(
     robot: str, joint: int, a: float, b: float, u: float, kind: str, T: float,
 ) -> None:
-    from control.robots import get_robot
+    from control.arm.robots import get_robot
 
     r = get_robot(robot)
     j = r.joints[joint % r.dof]

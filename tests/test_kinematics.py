@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from control.kinematics import (
+from control.arm.kinematics import (
     _dh_frames,
     body_and_dh_frames,
     chain,
@@ -25,8 +25,8 @@ from control.kinematics import (
     tool_pose,
     trans,
 )
-from control.robot import DHJoint, Robot
-from control.robots import ROBOT_NAMES, get_robot
+from control.arm.robot import DHJoint, Robot
+from control.arm.robots import ROBOT_NAMES, get_robot
 from hri.core.errors import ConfigError, InputDataError, UnreachableError
 
 ROBOTS = {name: get_robot(name) for name in ROBOT_NAMES}

@@ -12,7 +12,7 @@ import z3
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from control import model
+from control.motion import model
 from control.proofs.kyx import NAMES, all_models, to_kyx, write_models
 
 KEYWORDS = {"true", "false"}

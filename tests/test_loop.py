@@ -3,7 +3,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from control.loop import SimulatedClock, TimeTriggeredLoop
+from control.motion.loop import SimulatedClock, TimeTriggeredLoop
 from hri.core.errors import ConfigError
 
 

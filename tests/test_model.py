@@ -5,7 +5,7 @@ from fractions import Fraction
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from control import model
+from control.motion import model
 
 pos = st.floats(min_value=1e-3, max_value=50.0)
 period = st.floats(min_value=1e-4, max_value=0.2)

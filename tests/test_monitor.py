@@ -5,8 +5,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from control.joint import JointLimits, integrate, joint_accel
-from control.monitor import MonitorConfig, RuntimeMonitor, transition_fits
+from control.motion.joint import JointLimits, integrate, joint_accel
+from control.motion.monitor import MonitorConfig, RuntimeMonitor, transition_fits
 from hri.core.errors import ConfigError
 
 WEAK = 0.8  # the faulty actuator delivers 80% of any commanded deceleration
@@ -25,7 +25,7 @@ def _weak_plant(theta: float, omega: float, a: float, T: float, t: float
 def test_weak_brake_trips_within_one_cycle_and_still_stops_before_target(
     rating: float, T: float, reach: float, direction: float, v_frac: float,
 ) -> None:
-    # Plan with B = 0.7·rating, brake at the full rating (control.monitor docstring).
+    # Plan with B = 0.7·rating, brake at the full rating (control.motion.monitor docstring).
     d = reach * rating * T * T
     v_max = max(v_frac * (rating * d) ** 0.5, 2.0 * rating * T)
     lim = JointLimits(A=rating, B=0.7 * rating, v_max=v_max, tol=1e-6, brake_cmd=rating)

@@ -7,9 +7,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from control.joint import integrate
-from control.model import invariant
-from control.multi import (
+from control.arm.robots import get_robot
+from control.motion.joint import integrate
+from control.motion.model import invariant
+from control.motion.multi import (
     ControllerParams,
     MotionRefusedError,
     check_parallel_path,
@@ -18,7 +19,6 @@ from control.multi import (
     relative_invariant_holds,
     wrap_target,
 )
-from control.robots import get_robot
 from hri.core.errors import ConfigError
 
 DEG = math.pi / 180.0
@@ -154,8 +154,8 @@ def test_wrap_and_mode_errors() -> None:
 
 
 def test_cycle_float_guard_path_equals_vectorised_terms() -> None:
-    from control.model import relative_guard
-    from control.multi import relative_terms
+    from control.motion.model import relative_guard
+    from control.motion.multi import relative_terms
 
     robot = get_robot("panda")
     params = ControllerParams.for_robot(robot, T=0.002, mode="parallel")
@@ -182,7 +182,7 @@ def test_cycle_float_guard_path_equals_vectorised_terms() -> None:
 
 
 def test_cycle_with_shared_segments_equals_its_own_kinematics() -> None:
-    from control.kinematics import link_segments
+    from control.arm.kinematics import link_segments
 
     robot = get_robot("panda")
     params = ControllerParams.for_robot(robot, T=0.002, mode="parallel")
@@ -219,8 +219,8 @@ def test_float_pair_guard_accepts_only_what_the_exact_guard_accepts(
         ) -> None:
     from fractions import Fraction
 
-    from control.model import relative_guard
-    from control.multi import _failing
+    from control.motion.model import relative_guard
+    from control.motion.multi import _failing
 
     failed = _failing([(c, A, B, drift)], [gap], T, use_drift)
     F = Fraction
@@ -239,8 +239,8 @@ def test_float_pair_guard_rejects_a_state_rounding_would_accept() -> None:
     """A state exactly on the guard's boundary in floats but failing it exactly is braked."""
     from fractions import Fraction
 
-    from control.model import relative_guard
-    from control.multi import relative_guard_robust
+    from control.motion.model import relative_guard
+    from control.motion.multi import relative_guard_robust
 
     rng = np.random.default_rng(3)
     found = 0

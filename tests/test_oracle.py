@@ -4,14 +4,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from control.kinematics import link_segments
+from control.arm.kinematics import link_segments
 from control.safety.hitboxes import HitboxArrays
 from control.safety.pairs import SafetyParams
-from control.scenarios.oracle import Oracle, true_capsules
-from control.scenarios.people import generate
-from control.scenarios.task import pick_place_task
 from control.sim import Simulation
+from control.sim.oracle import Oracle, true_capsules
+from control.tasks.pick_place import pick_place_task
 from hri.core.messages import BodyRegion
+from hri.evaluation.scenarios.people import generate
 
 REGIONS = np.array([int(BodyRegion.FACE), int(BodyRegion.HAND)])
 
@@ -94,7 +94,12 @@ def test_true_capsules_follow_the_people() -> None:
 
 def test_arm_motion_is_judged_from_the_plants_actual_joint_state() -> None:
     # One rule for the suite and the pipeline: MuJoCo's q, q̇ through the kinematics.
-    from control.scenarios.oracle import ARM_MOTION, MOVING_SPEED, arm_link_speeds, arm_moving
+    from control.sim.oracle import (
+        ARM_MOTION,
+        MOVING_SPEED,
+        arm_link_speeds,
+        arm_moving,
+    )
 
     task = pick_place_task()
     robot = task.robot

@@ -13,8 +13,8 @@ from hri.cli.main import main
 from hri.core.errors import InputDataError
 from hri.core.messages import KEYPOINT_NAMES
 from perception.association import Observation, TrackPrediction
+from perception.builder import RunOptions, make_estimators
 from perception.calibration import CameraModel
-from perception.evaluate import RunOptions, make_estimators
 from perception.people import (
     BONES,
     REACH_M,

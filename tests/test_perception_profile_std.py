@@ -11,16 +11,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from control.scenarios.people import generate
-from control.scenarios.perception_model import PerceptionParams, observe
-from control.scenarios.perception_profile import (
-    build_profile,
-    calibrate,
-    map_std_to_coco18,
-    profile_from_json,
-)
+from control.safety.profile import profile_from_json
 from hri.core.errors import InputDataError
 from hri.core.messages import KEYPOINT_NAMES
+from hri.evaluation.profile import build_profile, calibrate, map_std_to_coco18
+from hri.evaluation.scenarios.people import generate
+from hri.evaluation.scenarios.perception_model import PerceptionParams, observe
 
 EVAL_JOINTS = ["r_shoulder", "l_shoulder", "r_elbow", "l_elbow", "r_wrist", "l_wrist", "r_hip",
                "l_hip", "r_knee", "l_knee", "r_ankle", "l_ankle"]
@@ -50,7 +46,7 @@ def _episodic_eval(n: int = 120, seed: int = 0) -> dict[str, Any]:
 
 
 def _norms_stds(ev: dict[str, Any]) -> tuple[np.ndarray, np.ndarray]:
-    from control.scenarios.perception_profile import map_to_coco18
+    from hri.evaluation.profile import map_to_coco18
 
     vec = ev["error_vectors_mm"]
     norm = np.linalg.norm(map_to_coco18(vec["frames"], EVAL_JOINTS), axis=2) * 1e-3

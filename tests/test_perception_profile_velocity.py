@@ -8,15 +8,12 @@ from typing import Any
 import numpy as np
 import pytest
 
-from control.scenarios.people import generate
-from control.scenarios.perception_model import PerceptionParams, observe
-from control.scenarios.perception_profile import (
-    build_profile,
-    map_to_coco18,
-    profile_from_json,
-)
+from control.safety.profile import profile_from_json
 from hri.core.errors import ConfigError, InputDataError
 from hri.core.messages import KEYPOINT_NAMES
+from hri.evaluation.profile import build_profile, map_to_coco18
+from hri.evaluation.scenarios.people import generate
+from hri.evaluation.scenarios.perception_model import PerceptionParams, observe
 
 EVAL_JOINTS = ["r_shoulder", "l_shoulder", "r_elbow", "l_elbow", "r_wrist", "l_wrist", "r_hip",
                "l_hip", "r_knee", "l_knee", "r_ankle", "l_ankle"]
@@ -155,13 +152,13 @@ def test_the_suite_adds_the_replayed_frames_velocity_error_and_reports_its_bound
 def test_the_committed_profile_was_measured_with_todays_fast_perception() -> None:
     """The safety node calibrates with the committed profile and the suite measures with it:
     both are only right for the perception configuration the profile was measured with."""
-    from control.scenarios.perception_profile import load_profile
-    from perception.evaluate import people_config_digest
+    from control.safety.profile import load_profile
+    from perception.builder import people_config_digest
     from perception.people import PROFILES
 
     prof = load_profile()
     recorded = prof.provenance.get("eval_config", {}).get("people_config_sha256")
     assert recorded == people_config_digest(PROFILES["fast"]), (
-        "perception's fast PeopleConfig changed since control/scenarios/perception_profile.json "
+        "perception's fast PeopleConfig changed since control/safety/profiles/fast.json "
         "was measured: regenerate it with `.venv/bin/python tools/perception_profile.py`")
     assert prof.has_velocity

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from control.robots import get_robot
+from control.arm.robots import get_robot
 from control.safety.hitboxes import HitboxModel
 from hri.core.messages import ArmState, Skeleton3D
 from hri.pipeline.config import CellConfig, PerceptionConfig, SafetyConfig
@@ -118,7 +118,7 @@ def test_live_controller_keeps_a_bounded_window_of_its_statistics(history: int |
 @pytest.mark.parametrize("n_views", [1, 2, 4, 6])
 def test_the_tracking_stage_gets_an_estimator_per_view_on_the_benchmarked_defaults(
         n_views: int) -> None:
-    from perception.evaluate import RunOptions
+    from perception.builder import RunOptions
 
     base = RunOptions()
     opts = run_options(PerceptionConfig(threads=1), frame_gap_s=0.1, n_views=n_views)

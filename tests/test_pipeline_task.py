@@ -7,12 +7,12 @@ import math
 import numpy as np
 import pytest
 
-from control.kinematics import tool_pose
-from control.robots import get_robot
+from control.arm.kinematics import tool_pose
+from control.arm.robots import get_robot
 from control.sim.blocks import cell_layout
+from control.tasks.cycle import WaypointCycle, planned_cycle
 from hri.core.errors import ConfigError
 from hri.pipeline.config import TaskConfig
-from hri.pipeline.task import WaypointCycle, planned_cycle
 
 
 @pytest.fixture(scope="module")

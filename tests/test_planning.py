@@ -23,7 +23,7 @@ from control.planning import (
 )
 from control.planning.heuristics import INF, CompiledLMCut, LMCut
 from control.planning.pddl import Atom, Domain, Problem, parse_domain_text, parse_problem_text
-from control.planning.task import StripsTask
+from control.planning.strips import StripsTask
 from hri.cli.main import main
 
 BENCH = Path(__file__).resolve().parents[1].parent / "shared" / "benchmarks"
@@ -414,7 +414,7 @@ def test_pddl_is_case_insensitive_and_comments_are_ignored() -> None:
 def test_bench_runs_ours_and_the_optimal_column_on_one_task() -> None:
     import argparse
 
-    from hri.bench import planner as bench
+    from hri.evaluation.bench import planner as bench
 
     parser = argparse.ArgumentParser()
     bench.add_arguments(parser)

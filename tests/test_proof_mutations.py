@@ -8,7 +8,7 @@ from typing import Any
 import pytest
 import z3
 
-from control import model
+from control.motion import model
 from control.proofs import fk_box, joint1d, lever, liveness, mutate, reflected, relative
 from control.proofs.obligation import Obligation, TermTransform, discharge
 

@@ -12,9 +12,9 @@ import z3
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from control import model
-from control.joint import JointLimits, integrate, joint_accel, towards_accel
-from control.multi import ControllerParams, relative_gaps, relative_terms
+from control.motion import model
+from control.motion.joint import JointLimits, integrate, joint_accel, towards_accel
+from control.motion.multi import ControllerParams, relative_gaps, relative_terms
 from control.proofs import fk_box, joint1d, lever, liveness, reflected, relative
 from control.proofs.obligation import Claim, Obligation, discharge
 from control.proofs.registry import PROVIDERS, Registry
@@ -178,7 +178,7 @@ GUARDED_ROBOTS = ("arm4", "panda", "ur5e", "iiwa14")
 
 
 def _robot_params(name: str) -> ControllerParams:
-    from control.robots import get_robot
+    from control.arm.robots import get_robot
     return ControllerParams.for_robot(get_robot(name), T=0.004)
 
 
@@ -312,17 +312,18 @@ def test_cycles_to_target_never_exceed_the_ranking_bound(
     B = B_frac * A
     limits = JointLimits(A=A, B=B, v_max=v_max, tol=tol, brake_cmd=B * b_extra)
     b = limits.brake_cmd
-    bound = liveness.cycles_bound(abs(d), A, B, b, T, v_max, tol)
-    single = liveness.cycles_bound_single(abs(d), A, B, b, T, v_max, tol)
+    dist = abs((0.3 + d) - 0.3)  # the distance the joint really has, after rounding 0.3 + d
+    bound = liveness.cycles_bound(dist, A, B, b, T, v_max, tol)
+    single = liveness.cycles_bound_single(dist, A, B, b, T, v_max, tol)
     assert bound <= single + 64
     cycles, advances = _run_to_band(limits, T, 0.3, 0.3 + d, bound)
     assert cycles <= bound
     # Stronger, per cycle (the ranking itself, at every threshold δ the phased bound uses):
     # a cycle that starts beyond δ and does not end within δ advanced by ε(δ).
-    left = [abs(d)]
+    left = [dist]
     for x in advances:
         left.append(left[-1] - x)
-    for delta in {tol, 4 * tol, abs(d) / 2, abs(d) / 8}:
+    for delta in {tol, 4 * tol, dist / 2, dist / 8}:
         if delta < tol:
             continue
         eps = float(liveness.ranking_epsilon(A, B, b, T, v_max, delta))

@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from control.kinematics import jacobian, tool_pose
-from control.robots import ROBOT_NAMES, get_robot
+from control.arm.kinematics import jacobian, tool_pose
+from control.arm.robots import ROBOT_NAMES, get_robot
 from hri.core.errors import ConfigError
 
 

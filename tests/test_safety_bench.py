@@ -1,7 +1,7 @@
 from __future__ import annotations
 
-from control.safety.bench import cycle_scene, human_aware_cycle
 from control.safety.limits import HriRule, decide
+from hri.evaluation.bench.human_aware_cycle import cycle_scene, human_aware_cycle
 
 
 def test_bench_function_reports_the_cycle_and_scene_sizes() -> None:

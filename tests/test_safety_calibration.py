@@ -121,8 +121,8 @@ def test_the_safety_node_applies_the_committed_profiles_calibration() -> None:
     """`[safety].uncertainty = "profile"` (the default): a received skeleton's hitboxes
     inflate by the cell profile's calibrated bounds (`[safety].profile`, default the demo
     cell's) — the kind the safety suite reports."""
-    from control.robots import get_robot
-    from control.scenarios.perception_profile import load_profile
+    from control.arm.robots import get_robot
+    from control.safety.profile import load_profile
     from hri.core.messages import SkeletonSet
     from hri.pipeline.config import from_mapping
     from hri.pipeline.nodes.safety import SafetyNode, safety_params

@@ -6,7 +6,7 @@ from bodies import STANDING
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from control.robots import get_robot
+from control.arm.robots import get_robot
 from control.safety.hitboxes import (
     LAYOUT,
     UNMEASURED_SPEED_BOUND,

@@ -152,7 +152,7 @@ def test_one_hold_serves_several_tracks_and_forgets_the_ones_gone() -> None:
 def test_the_pipelines_safety_node_holds_lost_keypoints_as_the_suite_does(hold: bool) -> None:
     """The live/replay safety node applies the same hold the safety suite measures with
     (`[safety].keypoint_hold`, on by default); off, a lost forearm is unmeasured at once."""
-    from control.robots import get_robot
+    from control.arm.robots import get_robot
     from hri.core.messages import SkeletonSet
     from hri.pipeline.config import from_mapping
     from hri.pipeline.nodes.safety import SafetyNode, safety_params

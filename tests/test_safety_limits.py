@@ -5,8 +5,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from control.kinematics import link_segments
-from control.robots import get_robot
+from control.arm.kinematics import link_segments
+from control.arm.robots import get_robot
 from control.safety.hitboxes import HitboxArrays
 from control.safety.limits import (
     RULE_NAMES,

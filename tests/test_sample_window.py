@@ -10,7 +10,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from control.robots import get_robot
+from control.arm.robots import get_robot
 from control.safety.hitboxes import HitboxModel
 from hri.core.errors import ConfigError
 from hri.core.messages import ArmState, Skeleton3D

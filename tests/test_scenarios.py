@@ -7,14 +7,15 @@ import dataclasses
 import numpy as np
 import pytest
 
-from control.kinematics import tool_pose
+from control.arm.kinematics import tool_pose
 from control.safety.regions import load_regions
-from control.scenarios.oracle import true_capsules
-from control.scenarios.people import PERSON_KINDS, coco_from_trc, generate, recorded_sequence
-from control.scenarios.perception_model import ObservationFeed, PerceptionParams, observe
-from control.scenarios.suite import make_specs, scenario_inputs
-from control.scenarios.task import pick_place_task
+from control.sim.oracle import true_capsules
+from control.sim.person import PERSON_KINDS
+from control.tasks.pick_place import pick_place_task
 from hri.core.errors import ConfigError, InputDataError
+from hri.evaluation.scenarios.people import coco_from_trc, generate, recorded_sequence
+from hri.evaluation.scenarios.perception_model import ObservationFeed, PerceptionParams, observe
+from hri.evaluation.scenarios.suite import make_specs, scenario_inputs
 
 DT = 0.004
 
@@ -129,16 +130,9 @@ def test_pick_and_place_waypoints_put_the_tool_on_the_table_points() -> None:
 
 # ---- measured perception profile ------------------------------------------------------------
 
-from control.scenarios.perception_profile import (  # noqa: E402
-    DEFAULT_PROFILE,
-    build_profile,
-    load_profile,
-    map_to_coco18,
-    profile_from_json,
-    sample_errors,
-    sample_latencies,
-)
+from control.safety.profile import DEFAULT_PROFILE, load_profile, profile_from_json  # noqa: E402
 from hri.core.messages import KEYPOINT_NAMES  # noqa: E402
+from hri.evaluation.profile import build_profile, map_to_coco18, sample_errors, sample_latencies  # noqa: E402
 
 EVAL_JOINTS = ["r_shoulder", "l_shoulder", "r_elbow", "l_elbow", "r_wrist", "l_wrist", "r_hip",
                "l_hip", "r_knee", "l_knee", "r_ankle", "l_ankle"]

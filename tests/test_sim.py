@@ -5,15 +5,15 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from control.kinematics import (
+from control.arm.kinematics import (
     check_link_lengths,
     forward_kinematics,
     jacobian,
     link_segments,
     tool_pose,
 )
-from control.robot import Robot
-from control.robots import ROBOT_NAMES, get_robot
+from control.arm.robot import Robot
+from control.arm.robots import ROBOT_NAMES, get_robot
 from control.sim import Simulation, build_mjcf
 from control.sim.mjcf import SceneExtras
 from control.sim.simulation import acceleration_schedule

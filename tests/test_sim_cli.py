@@ -7,8 +7,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from control.robots import get_robot
-from control.tasks import ReachConfig, run_reach
+from control.arm.robots import get_robot
+from control.tasks.reach import ReachConfig, run_reach
 from hri.cli.main import main
 
 

@@ -10,6 +10,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from control.arm.robot import DHJoint, Robot
 from control.proofs.planar_fk import PlanarArm, fk_polynomial
 from control.proofs.taylor import (
     PI_HI,
@@ -19,7 +20,6 @@ from control.proofs.taylor import (
     taylor,
     trig_approximation,
 )
-from control.robot import DHJoint, Robot
 from hri.core.errors import ConfigError
 
 # math.sin/cos are within 1 ulp (glibc); that is the reference's own error.

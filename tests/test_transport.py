@@ -266,7 +266,7 @@ def test_watcher_notices_a_killed_process(hub: tuple[int, Node]) -> None:
 def test_bench_transport_runs_between_two_processes() -> None:
     import argparse
 
-    from hri.bench import transport as bench
+    from hri.evaluation.bench import transport as bench
 
     parser = argparse.ArgumentParser()
     bench.add_arguments(parser)

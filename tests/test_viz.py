@@ -59,7 +59,7 @@ def test_replay_recording_has_cameras_cell_and_series(tmp_path: Path) -> None:
 
 
 def test_sink_needs_an_output() -> None:
-    from control.robots import get_robot
+    from control.arm.robots import get_robot
     from hri.core.errors import ConfigError
 
     with pytest.raises(ConfigError, match="needs a path, spawn=True or serve_port"):

@@ -5,7 +5,7 @@
 
 Without --eval it runs `hri eval perception --views cam01,cam04 --json …` and (unless
 --no-e2e) `hri bench e2e --json …` itself, then writes the profile
-(`control.scenarios.perception_profile.build_profile`) with its provenance: the commands, the
+(`control.safety.profile.build_profile`) with its provenance: the commands, the
 date, the eval's pipeline config. The default output is the committed profile the suite loads.
 """
 
@@ -23,11 +23,8 @@ from typing import Any
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from control.scenarios.perception_profile import (  # noqa: E402
-    DEFAULT_PROFILE,
-    UNCERTAINTY_MODES,
-    build_profile,
-)
+from control.safety.profile import DEFAULT_PROFILE, UNCERTAINTY_MODES  # noqa: E402
+from hri.evaluation.profile import build_profile  # noqa: E402
 
 HRI = [sys.executable, "-m", "hri.cli.main"]
 

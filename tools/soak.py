@@ -381,6 +381,7 @@ def in_process_arm(args: argparse.Namespace) -> int:
     growth is measured apart from the other's.
     """
     from control.safety.limits import SpeedDecision
+    from control.tasks.cycle import WaypointCycle
     from hri.core.messages import ArmState
     from hri.pipeline import live
     from hri.pipeline.config import CellConfig, load_cell_config
@@ -388,7 +389,6 @@ def in_process_arm(args: argparse.Namespace) -> int:
     from hri.pipeline.nodes.safety import safety_params
     from hri.pipeline.nodes.simulation import SimulationNode
     from hri.pipeline.replay import build_scene
-    from hri.pipeline.task import WaypointCycle
 
     cfg = load_cell_config(args.config) if args.config is not None else CellConfig()
     scene = build_scene(cfg, None)

@@ -25,13 +25,13 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from control.human_aware import GroupedDecider  # noqa: E402
+from control.safety.human_aware import GroupedDecider  # noqa: E402
 from control.safety.limits import HriRule, SafetyScene, SpeedDecision  # noqa: E402
 from control.safety.pairs import fast_link_limits  # noqa: E402
-from control.scenarios.evaluate import named_profile  # noqa: E402
-from control.scenarios.perception_model import PerceptionParams  # noqa: E402
-from control.scenarios.suite import RunConfig, make_specs, run_scenario  # noqa: E402
 from hri.core.messages import BodyRegion  # noqa: E402
+from hri.evaluation.scenarios.evaluate import named_profile  # noqa: E402
+from hri.evaluation.scenarios.perception_model import PerceptionParams  # noqa: E402
+from hri.evaluation.scenarios.suite import RunConfig, make_specs, run_scenario  # noqa: E402
 
 FloatArray = np.ndarray
 

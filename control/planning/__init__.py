@@ -8,7 +8,7 @@ from control.planning.moves import BlockLayout, Configuration, Move, moves_from_
 from control.planning.pddl import Domain, PddlError, Problem, parse_domain, parse_problem
 from control.planning.planner import PlanResult, solve, solve_files
 from control.planning.search import SEARCHES, SearchName
-from control.planning.task import Operator, StripsTask
+from control.planning.strips import Operator, StripsTask
 from control.planning.validate import PlanInvalidError, validate_plan
 
 __all__ = [

@@ -10,7 +10,7 @@ from collections import defaultdict
 from collections.abc import Iterator
 
 from control.planning.pddl import ActionSchema, Atom, Domain, Problem, TypedName
-from control.planning.task import Operator, StripsTask
+from control.planning.strips import Operator, StripsTask
 
 GroundAtom = tuple[str, tuple[str, ...]]
 

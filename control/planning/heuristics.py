@@ -13,7 +13,7 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 from typing import Final, Literal
 
-from control.planning.task import StripsTask
+from control.planning.strips import StripsTask
 
 INF: Final = 1 << 60
 HeuristicName = Literal["hff", "hadd", "hmax", "lmcut", "blind"]

@@ -7,7 +7,7 @@ search sound (h^2 only over-approximates reachable pairs) and removes most of th
 
 from __future__ import annotations
 
-from control.planning.task import StripsTask, bits
+from control.planning.strips import StripsTask, bits
 
 
 def reachable_pairs(task: StripsTask) -> list[int]:

@@ -19,7 +19,7 @@ from control.planning.search import (
     greedy,
     lazy_greedy,
 )
-from control.planning.task import StripsTask
+from control.planning.strips import StripsTask
 from control.planning.validate import validate_plan
 from hri.core.errors import ConfigError, choices
 

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from typing import Final, Literal
 
 from control.planning.heuristics import INF, Heuristic
-from control.planning.task import StripsTask
+from control.planning.strips import StripsTask
 
 SearchName = Literal["gbfs", "lazy", "astar", "bfs", "backward"]
 SEARCHES: Final[tuple[SearchName, ...]] = ("gbfs", "lazy", "astar", "bfs", "backward")

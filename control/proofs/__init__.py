@@ -2,7 +2,7 @@
 
 ``hri prove`` collects every registered `Obligation` (see `registry`) and proves each one by
 checking that its negation is unsatisfiable. The obligations are built from the symbolic
-functions in `control.model`, so controller, proof and KeYmaera X export share one source.
+functions in `control.motion.model`, so controller, proof and KeYmaera X export share one source.
 """
 
 from __future__ import annotations

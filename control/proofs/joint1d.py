@@ -1,6 +1,6 @@
 """Obligations for one joint in its target-facing frame: the seed controller and the better one.
 
-All formulas come from `control.model`; this module only says which hypotheses go with which
+All formulas come from `control.motion.model`; this module only says which hypotheses go with which
 conclusion. The ODE θ' = ω, ω' = a on [0, T] with domain ω ≥ 0 is represented by its solution
 (`position_after`, `speed_after`) at every t in [0, T] that stays in the domain — the
 arithmetic KeYmaera X is left with after its ODE solve step.
@@ -14,7 +14,7 @@ from typing import Any
 
 import z3
 
-from control import model
+from control.motion import model
 from control.proofs.obligation import Claim, Obligation, Replay, Vars
 from control.proofs.simulate import State1D, flow_in_domain, stop_position
 

@@ -1,6 +1,6 @@
 """KeYmaera X export: the hybrid programs of the proofs as `.kyx` archive entries.
 
-Formulas are not typed here: each is a `control.model` function evaluated on Z3 variables
+Formulas are not typed here: each is a `control.motion.model` function evaluated on Z3 variables
 and printed in KeYmaera X syntax by walking the Z3 term (`to_kyx`), so the guard in the
 controller, in the Z3 obligations and in the `.kyx` files is one expression.
 """
@@ -14,7 +14,7 @@ from typing import Any
 
 import z3
 
-from control import model
+from control.motion import model
 from hri.core.errors import ConfigError
 
 # Binding strength; higher binds tighter.

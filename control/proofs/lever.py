@@ -1,9 +1,9 @@
 """Obligations for parallel control's lever-arm reduction: joint braking bounds Cartesian approach.
 
-`control.multi` guards a non-adjacent link pair (i, j) with `model.relative_guard(g, c, A_close,
-B_close, T)`, where the terms are lever-weighted sums over the joints k = i+1..j that move link
-j relative to link i (`pair_terms` below, the formulas of `multi.relative_terms`). Its
-soundness rests on this lemma (module docstring of `control.multi`):
+`control.motion.multi` guards a non-adjacent link pair (i, j) with `model.relative_guard(g, c,
+A_close, B_close, T)`, where the terms are lever-weighted sums over the joints k = i+1..j that move
+link j relative to link i (`pair_terms` below, the formulas of `multi.relative_terms`). Its
+soundness rests on this lemma (module docstring of `control.motion.multi`):
 
   Lever-arm lemma. Let every point of link j lie within R_k of joint k's axis (prismatic:
   R_k = 1). Let joint k start the cycle with speed s_k = |ω_k|, get a command whose speeding-up
@@ -42,7 +42,7 @@ from typing import Any
 
 import z3
 
-from control import model
+from control.motion import model
 from control.proofs.obligation import Claim, Obligation, Replay, Vars
 from control.proofs.simulate import State1D, flow_in_domain, stop_position
 
@@ -61,7 +61,7 @@ def pair_terms(levers: Sequence[Any], speeds: Sequence[Any], a_ups: Sequence[Any
     """Lever-weighted closing terms of one link pair: (c, A_close, c_end, stop).
 
     c = Σ R_k s_k, A_close = Σ R_k a_k, c_end = Σ R_k u_k with u_k = s_k + a_k T, stop = Σ R_k
-    u_k²/B_k; `control.multi` uses B_close = c_end²/stop (1 when stop = 0). Plain arithmetic:
+    u_k²/B_k; `control.motion.multi` uses B_close = c_end²/stop (1 when stop = 0). Plain arithmetic:
     floats or Z3 terms (tested equal to `multi.relative_terms`).
     """
     c: Any = 0 * T
@@ -312,8 +312,8 @@ LEVER_REDUCTION = Obligation(
               "B_c = (Σ R_k u_k)²/Σ R_k u_k²/B_k, relative_guard(g, ΣR_ks_k, ΣR_ka_k⁺, B_c, T) "
               "⟹ Σ L_k(x_k(t_k) + v_k(t_k)²/(2B_k)) ≤ g",
     variables=reduction_vars(), build=_reduction, replay=replay_reduction,
-    meaning="the relative guard of `control.multi` keeps a link pair apart through the cycle "
-            "and the brake after it, from the joints' own motions and their lever arms",
+    meaning="the relative guard of `control.motion.multi` keeps a link pair apart through the "
+            "cycle and the brake after it, from the joints' own motions and their lever arms",
 )
 
 

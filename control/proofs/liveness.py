@@ -1,7 +1,7 @@
 """Obligation for liveness: the maximal-admissible joint reaches its target in finitely many cycles.
 
-Ranking argument, in the target-facing frame of `control.model` (d = θf − θ ≥ 0, speed ω ≥ 0),
-for the maximal-admissible controller of `control.joint` with fixed limits A, B (planned
+Ranking argument, in the target-facing frame of `control.motion.model` (d = θf − θ ≥ 0, speed ω ≥
+0), for the maximal-admissible controller of `control.motion.joint` with fixed limits A, B (planned
 brake), b ≥ B (commanded brake), v_max, period T and arrival tolerance tol, and no people (or
 any fixed admissible bound A' ≤ A in place of A):
 
@@ -36,7 +36,7 @@ from typing import Any, Literal
 
 import z3
 
-from control import model
+from control.motion import model
 from control.proofs.obligation import Claim, Obligation, Replay, Replayer, Vars
 from control.proofs.simulate import State1D, flow_in_domain
 

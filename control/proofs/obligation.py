@@ -1,8 +1,8 @@
 """The obligation type: a claim over the reals, proved when Z3 finds its negation unsatisfiable.
 
 An `Obligation` names real variables, builds labelled hypotheses and a conclusion as Z3 terms
-(from `control.model` functions), and knows how to replay a counterexample numerically with an
-independent exact simulation. `discharge` runs Z3 and returns an `ObligationResult`.
+(from `control.motion.model` functions), and knows how to replay a counterexample numerically with
+an independent exact simulation. `discharge` runs Z3 and returns an `ObligationResult`.
 """
 
 from __future__ import annotations
@@ -79,7 +79,7 @@ class Obligation:
 
     name: unique key (``hri prove --only NAME``); statement: the claim in readable mathematics;
     variables: names of the real variables the claim quantifies over; build: variables ->
-    `Claim` (Z3 terms built from `control.model`); replay: exact numerical re-simulation of a
+    `Claim` (Z3 terms built from `control.motion.model`); replay: exact numerical re-simulation of a
     counterexample, given the values and the (possibly mutated) obligation (None when the
     claim is pure arithmetic with nothing to simulate);
     meaning: one sentence on what a proof of it buys; mutations: term transforms applied

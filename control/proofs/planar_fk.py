@@ -16,8 +16,8 @@ from fractions import Fraction
 import numpy as np
 from numpy.typing import NDArray
 
+from control.arm.robot import Robot
 from control.proofs.taylor import UNIT_ROUNDOFF, TrigApproximation, _round_up, trig_approximation
-from control.robot import Robot
 from hri.core.errors import ConfigError
 
 

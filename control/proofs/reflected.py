@@ -15,7 +15,7 @@ from typing import Any
 
 import z3
 
-from control import model
+from control.motion import model
 from control.proofs.obligation import Claim, Obligation, Replay, Vars
 from control.proofs.simulate import State1D, flow
 

@@ -11,7 +11,7 @@ from fractions import Fraction
 
 import z3
 
-from control import model
+from control.motion import model
 from control.proofs.obligation import Claim, Obligation, Replay, Vars
 from control.proofs.simulate import State1D, flow, stop_position
 

@@ -2,7 +2,7 @@
 
 The flow of θ' = ω, ω' = a (a constant) is computed as the matrix exponential of the
 nilpotent system y' = N·y, y = (θ, ω, a), summed until Nᵏ = 0 — exact in `Fraction`
-arithmetic and independent of the closed forms in `control.model`, so a replay is a second
+arithmetic and independent of the closed forms in `control.motion.model`, so a replay is a second
 opinion on the Z3 counterexample, not the same formula evaluated again.
 """
 

@@ -10,7 +10,7 @@ reported standard deviation (sqrt of the largest eigenvalue of the reported cova
     bound = floor + factor · s          (position [m] and velocity [m/s] alike)
 
 calibrated on the measured errors of `hri eval perception` so that the chosen coverage of
-them lies within (`control.scenarios.perception_profile`: per keypoint the pair with the
+them lies within (`control.safety.profile`: per keypoint the pair with the
 smallest mean bound). Where the message has no covariance (a velocity without
 ``velocity_covariance``), the keypoint's coverage quantile of its error norm stands instead.
 

@@ -21,8 +21,8 @@ from typing import ClassVar, Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from control.kinematics import chain
-from control.robot import Robot
+from control.arm.kinematics import chain
+from control.arm.robot import Robot
 from control.safety.hitboxes import HitboxArrays
 from control.safety.pairs import (
     PreparedHitboxes,
@@ -398,7 +398,7 @@ def arm_scene(robot: Robot, q: FloatArray, qd_nominal: FloatArray, hitboxes: Hit
     evenly on each link axis (samples_per_link ≥ 2, ends included). Link speeds are the
     finite difference of the segments over dt [s] (`link_speeds`).
     link_segments: (dof, 2, 3) the segments at q [m] when the caller already has them (the
-    control cycle shares them with `control.multi.cycle`); link_speed_nominal: (dof,) [m/s]
+    control cycle shares them with `control.motion.multi.cycle`); link_speed_nominal: (dof,) [m/s]
     when the caller already knows them; each is computed from q, qd_nominal when None.
     """
     if samples_per_link < 2:

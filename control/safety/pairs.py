@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from control.geometry import segment_closest_params
+from control.arm.geometry import segment_closest_params
 from control.safety.hitboxes import HitboxArrays
 from control.safety.regions import RegionTable, load_regions
 from control.safety.separation import (

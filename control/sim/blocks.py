@@ -1,6 +1,6 @@
 """The blocks-world cell in MuJoCo: a table, free-jointed blocks and the arm with a suction tool.
 
-The plan executor (:mod:`control.execute`) drives the arm here and reads the final block
+The plan executor (:mod:`control.tasks.execute`) drives the arm here and reads the final block
 configuration back to check it against the planning goal.
 
 The cell owns no MuJoCo state: it hands its table, blocks and welds to
@@ -33,8 +33,8 @@ from types import TracebackType
 
 import numpy as np
 
+from control.arm.robot import FloatArray, Robot
 from control.planning.moves import TABLE, BlockLayout, Configuration
-from control.robot import FloatArray, Robot
 from control.sim.mjcf import SceneExtras, build_mjcf
 from control.sim.simulation import Simulation
 from hri.core.errors import ConfigError

@@ -1,6 +1,6 @@
 """MJCF scene generation: the MuJoCo arm built from the same DH table as the kinematics.
 
-The model mirrors :mod:`control.kinematics` factor by factor: body i sits at ``S_{i-1} · P_i``
+The model mirrors :mod:`control.arm.kinematics` factor by factor: body i sits at ``S_{i-1} · P_i``
 relative to body i−1 (the world for i = 1: ``T_world_base · P_1``) and carries joint i on its local
 z axis (hinge or slide), so MuJoCo's body frame is the kinematics' ``B_i``. Names in the model:
 
@@ -29,8 +29,8 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from control.kinematics import chain
-from control.robot import FloatArray, Robot
+from control.arm.kinematics import chain
+from control.arm.robot import FloatArray, Robot
 from hri.core.errors import ConfigError
 
 ARM_BIT = 1

@@ -43,7 +43,7 @@ from typing import Literal
 import mujoco
 import numpy as np
 
-from control.robot import FloatArray, Robot
+from control.arm.robot import FloatArray, Robot
 from control.sim.mjcf import PARKED_Z, SceneExtras, build_mjcf
 from hri.core.errors import ConfigError, InputDataError, SimulationError
 
@@ -353,7 +353,7 @@ class Simulation:
     def link_capsules(self) -> FloatArray:
         """Axis segments (start, end) of the arm's link geoms from MuJoCo, shape (dof, 2, 3) [m].
 
-        The simulator's view of ``control.kinematics.link_segments`` (a sphere gives its centre
+        The simulator's view of ``control.arm.kinematics.link_segments`` (a sphere gives its centre
         twice).
         """
         self._sync()

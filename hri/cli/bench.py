@@ -10,12 +10,12 @@ from hri.cli.family import emit, register_family, run_member
 
 # Benchmark name -> module exposing add_arguments(parser) and run(args) -> dict; keep sorted.
 BENCHES: dict[str, str] = {
-    "control": "hri.bench.control",
-    "e2e": "hri.bench.e2e",
-    "perception": "hri.bench.perception",
-    "planner": "hri.bench.planner",
-    "pose": "hri.bench.pose",
-    "transport": "hri.bench.transport",
+    "control": "hri.evaluation.bench.control",
+    "e2e": "hri.evaluation.bench.e2e",
+    "perception": "hri.evaluation.bench.perception",
+    "planner": "hri.evaluation.bench.planner",
+    "pose": "hri.evaluation.bench.pose",
+    "transport": "hri.evaluation.bench.transport",
 }
 
 

@@ -8,9 +8,9 @@ from hri.cli.family import emit, register_family, run_member
 
 # Evaluation name -> module exposing add_arguments(parser) and run(args) -> dict; keep sorted.
 EVALS: dict[str, str] = {
-    "cell": "hri.pipeline.cell_eval",
-    "perception": "perception.evaluate",
-    "safety": "control.scenarios.evaluate",
+    "cell": "hri.evaluation.cell",
+    "perception": "hri.evaluation.perception",
+    "safety": "hri.evaluation.scenarios.evaluate",
 }
 
 

@@ -7,7 +7,7 @@ A family member is a module exposing ``add_arguments(parser)`` and
 Building the parser imports no member: the help line of each comes from its module docstring
 read from source, and a member's module is imported (and its ``add_arguments`` called) only
 when the command line names it. Some members pull in heavy libraries at module level
-(``perception.evaluate`` → scipy, OpenCV), which made ``hri --help`` take ~0.5 s.
+(``hri.evaluation.perception`` → scipy, OpenCV), which made ``hri --help`` take ~0.5 s.
 """
 
 from __future__ import annotations

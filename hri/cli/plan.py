@@ -92,8 +92,8 @@ def _execute(args: argparse.Namespace, plan: Any) -> Any:
     """Run the plan in the blocks cell, printing each move and the final check."""
     import time
 
-    from control.execute import MoveStatus, execute_plan
     from control.planning import parse_domain, parse_problem
+    from control.tasks.execute import MoveStatus, execute_plan
 
     problem = parse_problem(args.problem, parse_domain(args.domain))
 

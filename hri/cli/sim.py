@@ -50,10 +50,10 @@ def run(args: argparse.Namespace) -> int:
     """Run the task; 0 if the invariant held at every cycle (even if the target was missed)."""
     import numpy as np
 
-    from control.joint import check_kind
-    from control.multi import check_mode
-    from control.robots import get_robot
-    from control.tasks import ReachConfig, run_reach
+    from control.arm.robots import get_robot
+    from control.motion.joint import check_kind
+    from control.motion.multi import check_mode
+    from control.tasks.reach import ReachConfig, run_reach
     from hri.core.errors import ConfigError
 
     robot = get_robot(args.robot)

@@ -15,12 +15,12 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal, TypeVar, get_args
 
+from control.safety.profile import PROFILES_DIR
 from hri.core.errors import ConfigError, choices
+from hri.core.paths import demo_recording
 from hri.transport.config import TransportConfig, from_table
 
-REPO_ROOT = Path(__file__).resolve().parents[2]
-DEFAULT_RECORDING = REPO_ROOT / "datasets" / "pose2sim_balancing"
-DEFAULT_CELL_PROFILE = REPO_ROOT / "configs" / "demo-cell-perception-profile.json"
+DEFAULT_CELL_PROFILE = PROFILES_DIR / "demo-cell.json"
 """The demo cell's measured perception profile (`hri eval cell`, `tools/perception_profile.py`)."""
 
 SourceKind = Literal["recording", "cameras"]
@@ -110,6 +110,18 @@ def _table(raw: Mapping[str, Any], key: str) -> Mapping[str, Any]:
     return value
 
 
+def _profile_path(value: Any, where: str, base_dir: Path) -> Path:
+    """Resolve a shipped profile's name (``demo-cell``, ``fast``) or a path relative to the file."""
+    if isinstance(value, str) and value and "/" not in value and not value.endswith(".json"):
+        path = PROFILES_DIR / f"{value}.json"
+        if not path.is_file():
+            names = sorted(p.stem for p in PROFILES_DIR.glob("*.json"))
+            raise ConfigError(f"{where} is {value!r}; accepted: a shipped profile {names} or "
+                              "a path to a profile JSON file")
+        return path
+    return _path(value, where, base_dir).resolve()
+
+
 def _path(value: Any, where: str, base_dir: Path) -> Path:
     if not isinstance(value, str) or not value:
         raise ConfigError(f"{where} is {value!r}; a path string is required")
@@ -129,7 +141,7 @@ class SourceConfig:
     """
 
     kind: SourceKind = "recording"
-    path: Path = DEFAULT_RECORDING
+    path: Path = field(default_factory=demo_recording)
     loop: LoopMode = "bounce"
     views: tuple[str, ...] = ()
     devices: tuple[str, ...] = ()
@@ -153,7 +165,7 @@ class PerceptionConfig:
     (the rest are dropped: the network's rate);
     input_width/height: network input box [px]; threads: network threads per pose worker
     (the backend, its precision and the workers — at least one per view — are
-    `perception.evaluate.RunOptions()` defaults, what `hri bench perception` measures).
+    `hri.evaluation.perception.RunOptions()` defaults, what `hri bench perception` measures).
 
     kalman_accel_std: the ``people`` stage's Kalman process noise, the std of a keypoint's
     white acceleration [m/s²] (``perception.kalman.KalmanParams.accel_std``). With 30–50 mm
@@ -270,7 +282,7 @@ class TaskConfig:
     """The pick-and-place cycle, visited in order and repeated.
 
     kind: ``blocks`` — a blocks task planned by `control.planning` (stack ``blocks`` blocks
-    into a tower, put them back) turned into joint targets (`hri.pipeline.task.planned_cycle`),
+    into a tower, put them back) turned into joint targets (`control.tasks.cycle.planned_cycle`),
     the table turned ``table_yaw_deg`` about the base's z axis from the base's x axis (which
     faces the person); ``waypoints`` — the joint-space ``waypoints`` [rad] as given.
     """
@@ -399,7 +411,7 @@ def _safety(t: Mapping[str, Any], base: Path) -> SafetyConfig:
         velocity_sigma=_number(t, "velocity_sigma", w, d.velocity_sigma, low=0.0, high=10.0),
         keypoint_hold=_bool(t, "keypoint_hold", w, d.keypoint_hold),
         uncertainty=_choice(t, "uncertainty", w, d.uncertainty, get_args(UncertaintySource)),
-        profile=(_path(t["profile"], f"{w}.profile", base).resolve() if "profile" in t
+        profile=(_profile_path(t["profile"], f"{w}.profile", base) if "profile" in t
                  else d.profile))
 
 
@@ -425,7 +437,7 @@ def _robot(t: Mapping[str, Any]) -> RobotConfig:
     d = RobotConfig()
     _unknown(t, set(d.__dataclass_fields__), w)
     name = t.get("name", d.name)
-    from control.robots import ROBOT_NAMES
+    from control.arm.robots import ROBOT_NAMES
 
     if name not in ROBOT_NAMES:
         raise ConfigError(f"{w}.name is {name!r}; accepted: {choices(ROBOT_NAMES)}")
@@ -494,7 +506,7 @@ def from_mapping(raw: Mapping[str, Any], *, base_dir: Path = Path("."),
     """Validate a parsed ``cell.toml`` (a mapping of sections) into a ``CellConfig``."""
     _unknown(raw, _SECTIONS, "cell.toml")
     robot = _robot(_table(raw, "robot"))
-    from control.robots import get_robot
+    from control.arm.robots import get_robot
 
     dof = get_robot(robot.name).dof
     task = _task(_table(raw, "task"), dof)

@@ -4,7 +4,7 @@ All nodes talk over zenoh on loopback (lock-step replay, `hri.pipeline.replay`);
 stage (`perception.people`: pose network, KCF, Kalman) runs on all four views every 6th frame
 (10 Hz); the recording is played forwards and
 backwards (bounce) for ``frames`` source frames; the run is written to ``hri-demo.rrd``. The
-arm's work is the cell's ``[task]``: by default a planned blocks task (`hri.pipeline.task`).
+arm's work is the cell's ``[task]``: by default a planned blocks task (`control.tasks.cycle`).
 """
 
 from __future__ import annotations

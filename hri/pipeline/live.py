@@ -24,7 +24,8 @@ from typing import Any
 
 import numpy as np
 
-from control.loop import TimeTriggeredLoop
+from control.motion.loop import TimeTriggeredLoop
+from control.tasks.cycle import WaypointCycle
 from hri.core.errors import ConfigError, choices
 from hri.pipeline.config import NODE_NAMES, CellConfig
 from hri.pipeline.memory import HeapTrimmer, limit_arenas
@@ -34,7 +35,6 @@ from hri.pipeline.nodes.safety import SafetyNode, safety_params
 from hri.pipeline.nodes.simulation import SimulationNode
 from hri.pipeline.nodes.source import CameraSource, SourceItem
 from hri.pipeline.replay import Scene, build_scene
-from hri.pipeline.task import WaypointCycle
 from hri.transport.config import TransportConfig, check_endpoint
 from hri.transport.health import AliveToken
 from hri.transport.session import Node
@@ -303,7 +303,7 @@ def _report_perception(perception: PerceptionNode, pace: PaceStats | None,
 
 
 class _PlayLoopClock:
-    """`control.loop.Clock` over play time, shifted by ``phase_s`` (loop time = play − phase).
+    """`control.motion.loop.Clock` over play time, shifted by ``phase_s`` (loop = play − phase).
 
     ``align(period_s)`` sleeps to the next multiple of the period in loop time and makes the
     loop's first reading exactly that instant, so every process's loop runs on one grid of

@@ -23,9 +23,10 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from control.robot import Robot
+from control.arm.robot import Robot
 from control.safety.hitboxes import HitboxArrays
-from control.scenarios.oracle import Oracle
+from control.sim.oracle import Oracle
+from control.tasks.cycle import WaypointCycle
 from hri.core.errors import HriError
 from hri.core.messages import ArmState
 from hri.pipeline.config import CellConfig
@@ -36,7 +37,6 @@ from hri.pipeline.nodes.simulation import SimulationNode
 from hri.pipeline.nodes.source import RecordingSource, SourceItem
 from hri.pipeline.scene import ReferencePerson, place_robot, reference_person, truth_capsules
 from hri.pipeline.summary import Summary, percentiles_ms, quantiles, stage_stats_ms
-from hri.pipeline.task import WaypointCycle
 from hri.pipeline.timeline import PlayTimeline
 from hri.transport.config import free_port, loopback_hub, loopback_peer
 from hri.transport.health import AliveToken

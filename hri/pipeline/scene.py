@@ -14,8 +14,8 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import NDArray
 
-from control.robot import Robot
-from control.robots import get_robot
+from control.arm.robot import Robot
+from control.arm.robots import get_robot
 from control.safety.hitboxes import HitboxArrays, HitboxModel
 from hri.core.errors import InputDataError
 from hri.core.messages import KEYPOINT_NAMES, Skeleton3D

@@ -26,8 +26,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from control.kinematics import link_segments
-from control.robot import Robot
+from control.arm.kinematics import link_segments
+from control.arm.robot import Robot
 from control.safety.hitboxes import HitboxArrays
 from control.safety.pairs import pair_geometry
 from hri.core.errors import ConfigError

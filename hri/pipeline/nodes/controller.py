@@ -23,8 +23,8 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from control.kinematics import link_segments
-from control.robot import Robot
+from control.arm.kinematics import link_segments
+from control.arm.robot import Robot
 from control.safety.hitboxes import HitboxArrays
 from control.safety.limits import SafetyScene, SpeedDecision, decide, link_speeds, make_rule
 from control.safety.pairs import SafetyParams

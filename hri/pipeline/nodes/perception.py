@@ -30,7 +30,7 @@ from perception.recording import Recording
 from perception.triangulation import triangulate
 
 if TYPE_CHECKING:
-    from perception.evaluate import RunOptions
+    from perception.builder import RunOptions
     from perception.pose.estimator import PoseEstimator
 
 FloatArray = NDArray[np.float64]
@@ -69,7 +69,7 @@ class NetworkDetector(Detector):
     """The OpenPose-style network through ONNX Runtime, one pass per view."""
 
     def __init__(self, cfg: PerceptionConfig) -> None:
-        from perception.evaluate import make_estimator
+        from perception.builder import make_estimator
 
         self._estimator = make_estimator(run_options(cfg))
         warm_up([self._estimator], cfg)
@@ -121,7 +121,7 @@ class TrackingDetector(Detector):
     makes_skeletons = True
 
     def __init__(self, cfg: PerceptionConfig, rig: Rig, frame_rate_hz: float = 60.0) -> None:
-        from perception.evaluate import make_estimators
+        from perception.builder import make_estimators
         from perception.people import PeoplePipeline
 
         # At a decimated rate (every n-th frame) a keypoint's updates are n frames apart;
@@ -166,7 +166,7 @@ def run_options(cfg: PerceptionConfig, frame_gap_s: float | None = None,
                 n_views: int = 0) -> RunOptions:
     """Return the perception stage's build options for a cell (on `RunOptions()` defaults).
 
-    Backend, precision, workers and every tracking default come from `perception.evaluate`
+    Backend, precision, workers and every tracking default come from `hri.evaluation.perception`
     (what `hri bench perception` and `hri eval perception` measure); the cell sets the network
     input, the threads per worker and, at a decimated rate (``frame_gap_s`` [s] between the
     frames perception sees), how long tracks and keypoints outlive a gap. Frames arrive at
@@ -180,7 +180,7 @@ def run_options(cfg: PerceptionConfig, frame_gap_s: float | None = None,
     """
     from dataclasses import replace
 
-    from perception.evaluate import RunOptions
+    from perception.builder import RunOptions
 
     base = RunOptions()
     people = replace(base.config, image_height=0, input_width=cfg.input_width,

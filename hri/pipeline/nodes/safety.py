@@ -13,8 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from control.kinematics import reach
-from control.robot import Robot
+from control.arm.kinematics import reach
+from control.arm.robot import Robot
 from control.safety.calibration import UncertaintyCalibration
 from control.safety.heatmap import build_safety_map
 from control.safety.hitboxes import HitboxArrays, HitboxModel, KeypointHold, keypoint_accels
@@ -40,7 +40,7 @@ def safety_calibration(cfg: SafetyConfig, k_sigma: float) -> UncertaintyCalibrat
     reported = UncertaintyCalibration.reported(k_sigma, cfg.velocity_sigma)
     if cfg.uncertainty == "reported":
         return reported
-    from control.scenarios.perception_profile import load_profile
+    from control.safety.profile import load_profile
 
     try:
         profile = load_profile(cfg.profile)
@@ -70,9 +70,9 @@ def profile_mismatch(cfg: CellConfig) -> str | None:
     """
     if cfg.safety.uncertainty != "profile" or cfg.perception.detector != "people":
         return None
-    from control.scenarios.perception_profile import load_profile
+    from control.safety.profile import load_profile
     from hri.pipeline.nodes.perception import run_options
-    from perception.evaluate import people_config_digest
+    from perception.builder import people_config_digest
 
     try:
         profile = load_profile(cfg.safety.profile)

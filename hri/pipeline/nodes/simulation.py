@@ -2,7 +2,7 @@
 
 Each period T it takes the newest `SpeedCommand` (braking on its own when none came for
 ``command_timeout_s``: the arm's watchdog), runs the verified joint controller
-(`control.multi.cycle`) towards the current waypoint with every joint's speed limit scaled by
+(`control.motion.multi.cycle`) towards the current waypoint with every joint's speed limit scaled by
 the command's time scale, steps MuJoCo and publishes the measured `ArmState`. The recorded
 person stands in the scene as kinematic capsules (`scene.truth_capsules`); their MuJoCo contacts
 and the true separation are the oracle the summary reports.
@@ -29,17 +29,17 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from numpy.typing import NDArray
 
-from control.joint import JointLimits, brake_accel, integrate
-from control.multi import ControllerParams, GapCache, cycle, synchronised
-from control.robot import Robot
+from control.arm.robot import Robot
+from control.motion.joint import JointLimits, brake_accel, integrate
+from control.motion.multi import ControllerParams, GapCache, cycle, synchronised
 from control.safety.hitboxes import HitboxArrays
 from control.safety.pairs import pair_geometry
-from control.scenarios.oracle import ARM_MOTION, Oracle, arm_link_speeds
 from control.sim import Simulation
+from control.sim.oracle import ARM_MOTION, Oracle, arm_link_speeds
+from control.tasks.cycle import WaypointCycle
 from hri.core.messages import ArmState, SpeedCommand
 from hri.pipeline.config import ControllerConfig
 from hri.pipeline.nodes.lockstep import pull
-from hri.pipeline.task import WaypointCycle
 from hri.transport.keys import Topic
 from hri.transport.session import Node, TypedPublisher, TypedSubscriber
 
@@ -63,7 +63,7 @@ class ArmStats:
     contact_cycles: int = 0
     min_separation_m: float = math.inf
     oracle: dict[str, int] = field(default_factory=dict)
-    """Violations by kind from `control.scenarios.oracle.Oracle` (separation, contact-speed,
+    """Violations by kind from `control.sim.oracle.Oracle` (separation, contact-speed,
     head-contact), counted at onset; empty without an oracle."""
     time_scale: list[float] = field(default_factory=list)
     separation_m: list[float] = field(default_factory=list)
@@ -177,7 +177,7 @@ class SimulationNode:
                                          0.5 * (truth.v0 + truth.v1))
         self.last_truth = truth
         # Play the period as sub-periods that follow the model exactly: a brake that reaches
-        # rest holds there instead of reversing (`control.joint.integrate`).
+        # rest holds there instead of reversing (`control.motion.joint.integrate`).
         tau = self.sub_period
         for j in range(1, self.n_sub + 1):
             target_qd = np.array([integrate(float(q[i]), float(qd[i]), float(qdd[i]),

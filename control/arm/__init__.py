@@ -1,0 +1,1 @@
+"""The arm: robots as DH tables with limits and link radii, kinematics and capsule geometry."""

@@ -1,0 +1,1 @@
+"""Motion under the time-triggered controller: the 1-D model, joint control, loop, monitor."""

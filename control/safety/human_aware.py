@@ -1,0 +1,247 @@
+"""The human-aware controller: safety rule → one time scaling of the task path → braking guard.
+
+The task is a sequence of straight joint-space segments q(σ) = q_a + σ·Δq, σ ∈ [0, 1]. Along a
+segment every joint moves in proportion, so the arm is one 1-D system in σ with the limits
+A_σ = min_j A_j/|Δq_j|, B_σ = min_j B_j/|Δq_j|, v_σ = min_j v_max,j/|Δq_j| (`control.motion.multi.
+synchronised` argues the same homogeneity): the seed's time-triggered controller
+(`control.motion.joint.joint_accel`, max-admissible guard, DESIGN.md §2) runs on σ every control
+cycle, so every joint can still stop within its cycle, and the path is kept whatever the timing.
+
+Time scaling: at the perception rate a speed rule (`control.safety.limits`) sees the link
+capsules, their speeds at nominal timing (cruise σ̇ = v_σ) and the perceived hitboxes, and
+returns s ∈ [0, 1]; the controller's speed cap becomes s·v_σ (a faster arm brakes at B_σ, a
+slower one may accelerate under the guard). Stale or invalid perception gives s = 0: brake.
+Between decisions the cap holds, so the rules get T_r = perception age + decision hold +
+control period (`decision_params`).
+
+Stopping performance per link: braking σ at B_σ moves link i's fastest point by at most
+k_max,i·σ̇²/(2B_σ) in time σ̇/B_σ, where k_i = |∂p_i/∂σ| (m per unit σ, largest over the stopping
+stretch). With k_eff = max(k_now, k_max/2) the link's nominal speed k_eff·σ̇ and deceleration
+a_i = B_σ·k_eff²/k_max make the rules' S_s = v²/(2a_i) equal that distance and their stopping
+time v/a_i ≥ σ̇/B_σ: conservative for every link (`stop_decels`). The ``hri`` rule takes one
+deceleration per link (`SafetyScene.link_decel`); the baselines take one, so for them links are
+grouped on a geometric grid of decelerations (rounded down) and each group is decided with its
+own `SafetyParams`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from control.arm.kinematics import link_segments
+from control.arm.robot import Robot
+from control.motion.joint import JointLimits, brake_accel, joint_accel
+from control.safety.hitboxes import HitboxArrays
+from control.safety.limits import (
+    DecisionReason,
+    HriRule,
+    SafetyScene,
+    SpeedDecision,
+    SpeedRule,
+    decide,
+    link_speeds,
+    make_rule,
+    time_scale,
+)
+from control.safety.pairs import SafetyParams
+from hri.core.errors import ConfigError
+
+FloatArray = NDArray[np.float64]
+
+DECEL_GRID = 2.0
+"""Ratio between neighbouring per-link deceleration groups (each rounded down to the grid)."""
+MIN_DECEL = 1e-3
+"""Floor [m/s²] for a link that hardly moves along the segment (its speed is ~0 anyway)."""
+
+
+@dataclass(frozen=True)
+class PathLimits:
+    """The 1-D limits of one segment: A_σ, B_σ [1/s²], cruise v_σ [1/s] (see module docstring)."""
+
+    A: float
+    B: float
+    v: float
+
+    @staticmethod
+    def for_segment(robot: Robot, q_a: FloatArray, q_b: FloatArray, brake_fraction: float,
+                    accel_fraction: float = 1.0) -> PathLimits:
+        """Limits of the segment q_a → q_b from the joints' a_max, brake fraction and v_max."""
+        delta = np.maximum(np.abs(q_b - q_a), 1e-9)
+        a_max = robot.a_max
+        return PathLimits(A=float(np.min(accel_fraction * a_max / delta)),
+                          B=float(np.min(brake_fraction * a_max / delta)),
+                          v=float(np.min(robot.v_max / delta)))
+
+
+@dataclass(frozen=True)
+class PathState:
+    """Progress on a segment: sigma ∈ [0, 1] and its rate sigma_dot ≥ 0 [1/s]."""
+
+    sigma: float = 0.0
+    sigma_dot: float = 0.0
+
+
+def path_accel(state: PathState, limits: PathLimits, scale: float, T: float) -> float:
+    """Return this cycle's σ̈ [1/s²]: the max-admissible guarded controller, cap scale·v_σ.
+
+    A cap of zero (or below the current speed) brakes at B_σ; the brake that reaches rest
+    inside the cycle is shortened to land on zero speed at its end (the plant then holds).
+    """
+    cap = scale * limits.v
+    jl = JointLimits(A=limits.A, B=limits.B, v_max=max(cap, 1e-9), tol=1e-6)
+    if cap <= 1e-9:
+        a = brake_accel(state.sigma_dot, jl)
+    else:
+        a = joint_accel(state.sigma, state.sigma_dot, 1.0, jl, T)
+    if a < 0.0 and state.sigma_dot + a * T < 0.0:
+        a = -state.sigma_dot / T
+    return a
+
+
+def advance(state: PathState, a: float, T: float) -> PathState:
+    """State after one cycle at constant σ̈ = a (never reverses: see `path_accel`)."""
+    sd = max(state.sigma_dot + a * T, 0.0)
+    return PathState(sigma=state.sigma + state.sigma_dot * T + 0.5 * a * T * T, sigma_dot=sd)
+
+
+def link_rates(robot: Robot, q: FloatArray, dq: FloatArray, eps: float = 1e-6) -> FloatArray:
+    """k_i = speed of link i's fastest axis point per unit σ̇ along direction dq, (dof,) [m]."""
+    result: FloatArray = link_speeds(link_segments(robot, q), link_segments(robot, q + dq * eps),
+                                     eps)
+    return result
+
+
+@dataclass(frozen=True, eq=False)
+class SegmentProfile:
+    """k_i(σ) of one segment sampled on a grid: k (G, dof) [m] at sigma (G,) (precomputed).
+
+    Between grid points k is bounded by the larger neighbour times `PROFILE_SLACK` (k is
+    smooth along a segment; 200 cells over ≤ 1.2 rad of joint motion).
+    """
+
+    sigma: FloatArray
+    k: FloatArray
+
+    @staticmethod
+    def build(robot: Robot, q_a: FloatArray, q_b: FloatArray, cells: int = 200
+              ) -> SegmentProfile:
+        """Sample k along the segment q_a → q_b."""
+        sig = np.linspace(0.0, 1.0, cells + 1)
+        dq = q_b - q_a
+        k = np.array([link_rates(robot, q_a + s * dq, dq) for s in sig])
+        return SegmentProfile(sigma=sig, k=k)
+
+    def at(self, sigma: float) -> FloatArray:
+        """K at σ (linear interpolation), (dof,)."""
+        g = self.sigma.shape[0] - 1
+        x = min(max(sigma, 0.0), 1.0) * g
+        i = min(int(x), g - 1)
+        f = x - i
+        out: FloatArray = (1.0 - f) * self.k[i] + f * self.k[i + 1]
+        return out
+
+    def max_over(self, lo: float, hi: float) -> FloatArray:
+        """Return an upper bound of k on [lo, hi], (dof,)."""
+        g = self.sigma.shape[0] - 1
+        i = min(max(int(lo * g), 0), g - 1)
+        j = min(max(int(np.ceil(hi * g)), i + 1), g)
+        out: FloatArray = self.k[i:j + 1].max(axis=0) * PROFILE_SLACK
+        return out
+
+
+PROFILE_SLACK = 1.02
+
+
+def stop_decels(profile: SegmentProfile, state: PathState, limits: PathLimits, T: float
+                ) -> tuple[FloatArray, FloatArray]:
+    """Per-link (k_eff, a_i): speed per unit σ̇ [m] and guaranteed deceleration [m/s²], (dof,).
+
+    k_max is taken over the worst stopping stretch from σ (a cycle at full acceleration, then
+    braking from the larger of σ̇ and the cruise speed); see the module docstring.
+    """
+    sd = max(state.sigma_dot, limits.v)
+    reach = min(1.0, state.sigma + sd * T + sd * sd / (2.0 * limits.B))
+    k_now = profile.at(state.sigma)
+    k_max = np.maximum(profile.max_over(state.sigma, reach), k_now) + 1e-9
+    k_eff = np.maximum(k_now, 0.5 * k_max)
+    decel = np.maximum(limits.B * k_eff * k_eff / k_max, MIN_DECEL)
+    return k_eff, decel
+
+
+@dataclass
+class GroupedDecider:
+    """Runs a rule link-group by link-group, each group with its own stopping deceleration.
+
+    base: the rules' parameters (stop_decel replaced per group); the `SafetyParams` of each
+    grid value is built once and reused (the `hri` rule caches per parameters object).
+    """
+
+    rule: SpeedRule
+    base: SafetyParams
+    _params: dict[int, SafetyParams] = field(default_factory=dict)
+
+    def params_for(self, grid_index: int) -> SafetyParams:
+        """Return the parameters of deceleration DECEL_GRID**grid_index."""
+        p = self._params.get(grid_index)
+        if p is None:
+            p = dataclasses.replace(self.base, stop_decel=DECEL_GRID ** grid_index)
+            self._params[grid_index] = p
+        return p
+
+    def decide(self, scene: SafetyScene, decels: FloatArray) -> SpeedDecision:
+        """Per-link limits from each group's rule run, then one time scale (`limits.decide`).
+
+        `HriRule` takes every link's deceleration at once (`SafetyScene.link_decel`, one run).
+        """
+        if isinstance(self.rule, HriRule):
+            return decide(self.rule, dataclasses.replace(scene, link_decel=decels), self.base)
+        grid = np.floor(np.log(decels) / math.log(DECEL_GRID)).astype(np.int64)
+        limits = np.full(scene.n_links, np.inf)
+        for g in np.unique(grid):
+            d = decide(self.rule, scene, self.params_for(int(g)))
+            if d.brake:
+                return d
+            mask = grid == g
+            limits[mask] = d.link_speed[mask]
+        s = time_scale(limits, scene.link_speed_nominal)
+        reason: DecisionReason = "ok" if s >= 1.0 else ("stopped" if s <= 0.0 else "limited")
+        return SpeedDecision(s, limits, False, reason)
+
+
+LatencyAwareHriRule = HriRule
+"""The former suite-only ``hri`` rule: its corrected contact speed and per-link deceleration
+are now `limits.HriRule`'s (the name stays for the scenario suite)."""
+
+
+def rule_for(name: str) -> SpeedRule:
+    """Return the suite's rule called name (`limits.make_rule`)."""
+    return make_rule(name)
+
+
+def decision_params(control_period_s: float, decision_period_s: float,
+                    max_perception_age_s: float = 0.3) -> SafetyParams:
+    """Return the rules' parameters for a controller deciding every decision_period_s [s].
+
+    The decided cap holds until the next decision, so the hold enters T_r like a brake delay.
+    """
+    if not decision_period_s >= control_period_s > 0.0:
+        raise ConfigError(f"decision period {decision_period_s} s must be >= control period "
+                          f"{control_period_s} s > 0")
+    return SafetyParams(control_period_s=control_period_s, brake_delay_s=decision_period_s,
+                        max_perception_age_s=max_perception_age_s)
+
+
+def make_scene(robot: Robot, q: FloatArray, k_eff: FloatArray, v_cruise: float,
+               hitboxes: HitboxArrays, now_s: float, perception_valid: bool = True
+               ) -> SafetyScene:
+    """Build the rules' view of the arm at q: link speeds at nominal timing k_eff·v_cruise."""
+    seg = link_segments(robot, q)
+    return SafetyScene(now_s=now_s, link_segments=seg, link_radii=robot.radii,
+                       link_speed_nominal=k_eff * v_cruise,
+                       base_world=robot.T_world_base[:3, 3].copy(), hitboxes=hitboxes,
+                       perception_stamp_s=hitboxes.stamp_s, perception_valid=perception_valid)

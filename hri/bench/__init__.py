@@ -1,6 +1,0 @@
-"""Benchmarks behind `hri bench NAME`: each module exposes `add_arguments` and `run`.
-
-A benchmark module `hri.bench.<name>` provides
-``add_arguments(parser: argparse.ArgumentParser) -> None`` and
-``run(args: argparse.Namespace) -> dict[str, Any]`` returning JSON-ready results.
-"""

@@ -1,0 +1,1 @@
+"""Evaluation above the runtime: perception accuracy, the cell evaluation, scenarios, benchmarks."""

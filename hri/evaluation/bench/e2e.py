@@ -1,0 +1,353 @@
+"""End-to-end latency: camera-frame stamp to the speed command applied by the arm (30 Hz, 2 views).
+
+Every node runs as the daemon runs it (`hri.pipeline.live.run_node`), each in its own process
+with its own zenoh session on a loopback hub, on the shared live clock (``--mode threads``
+puts them in threads of one process instead: they then share one interpreter lock). The
+recording is replayed at 30 Hz from two views, the controller and the arm run their
+time-triggered loops on one grid of play time (the arm ``live.ARM_PHASE``·T after the
+controller). Perception always takes the newest frame: frames it had no time
+for are dropped and counted (``frames_dropped_stale``), never queued. For each frame whose
+command reached the arm: total = applied − stamp, broken down into
+
+- frame_age: stamp to perception taking the frame (the newest frame is up to one input
+  period old when a slower perception asks for the next);
+- perception: taking the frame to its skeletons published (network, tracking, triangulation);
+- safety: zenoh hop + hitboxes published;
+- to_controller: zenoh hop + wait for the next control period (up to T);
+- to_arm: decision + zenoh hop + wait for the arm's period.
+
+Memory settings are the daemon's too: the perception process limits glibc's malloc arenas and
+trims its heap every ``live.TRIM_S`` (`hri.pipeline.memory`; done by `run_node` in the process
+mode, and here for the one process of ``--mode threads``, where the arena limit then holds for
+every node's threads).
+
+The perception stage is the cell's (``[perception]`` defaults: the ``people`` tracking stage on
+`hri.evaluation.perception.RunOptions()` defaults, so the backend `hri bench perception` measures).
+Target on these 2-core machines: p99 ≤ 100 ms.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import queue
+import threading
+import time
+from dataclasses import replace
+from typing import Any
+
+import numpy as np
+
+from hri.core.stats import summarize
+
+STAGES = ("frame_age", "perception", "safety", "to_controller", "to_arm")
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """Options of `hri bench e2e`."""
+    parser.add_argument("--seconds", type=float, default=10.0, help="measured run time")
+    parser.add_argument("--views", default="cam01,cam03", help="two (or more) views")
+    parser.add_argument("--detector", choices=("people", "network", "keypoints2d"),
+                        default="people", help="perception detector (default: the cell's, "
+                        "people)")
+    parser.add_argument("--rate-hz", type=float, default=30.0, help="input frame rate")
+    parser.add_argument("--threads", type=int, default=None,
+                        help="network threads per worker (default: the cell's)")
+    parser.add_argument("--schedule", choices=("alternate", "all"), default="alternate",
+                        help="the tracking stage's network schedule (default alternate: one "
+                             "network pass per frame for two views; the demo cell runs 'all' "
+                             "at 10 Hz)")
+    parser.add_argument("--warmup-s", type=float, default=2.0,
+                        help="run time before measuring (network and caches warm up)")
+    parser.add_argument("--mode", choices=("processes", "threads"), default="processes",
+                        help="one process per node as the daemon runs them (default), or "
+                        "threads of one process")
+
+
+MARKS = ("taken", "perceived", "safety", "released", "applied")
+Marks = dict[str, dict[float, float]]
+
+
+def bench_config(args: argparse.Namespace) -> Any:
+    """Return the cell configuration measured: defaults with the chosen views, detector, rate."""
+    from hri.pipeline.config import CellConfig
+
+    cfg = CellConfig()
+    perc = replace(cfg.perception, detector=args.detector,
+                   views=tuple(v for v in args.views.split(",") if v),
+                   every=max(1, round(60.0 / args.rate_hz)), schedule=args.schedule)
+    if args.threads is not None:
+        perc = replace(perc, threads=args.threads)
+    return replace(cfg, perception=perc)
+
+
+def run(args: argparse.Namespace) -> dict[str, Any]:
+    """Run the pipeline and return latency percentiles and the stage budget."""
+    os.environ.setdefault("RERUN_ANALYTICS", "0")
+    if args.mode == "processes":
+        return _run_processes(args)
+    return _run_threads(args)
+
+
+def _attach(built: Any, marks: Marks, measuring: Any) -> None:
+    """Put the stage probes on a node `run_node` built (see the module docstring)."""
+    clock = built.clock
+
+    def mark(kind: str) -> Any:
+        def record(stamp: float, *_rest: Any) -> None:
+            if measuring.is_set():
+                marks[kind][stamp] = clock.now()
+        return record
+
+    node = built.node
+    if built.name == "perception":
+        node.on_taken = mark("taken")
+        node.on_published = mark("perceived")
+    elif built.name == "safety":
+        node.on_processed = mark("safety")
+    elif built.name == "controller":
+        node.on_release = mark("released")
+    elif built.name == "simulation":
+        node.on_apply = mark("applied")
+
+
+def _node_process(name: str, cfg: Any, origin: float, port: int, ready: Any, measuring: Any,
+                  done: Any, out: Any) -> None:
+    """One node of the benchmark in its own process; sends its marks to ``out`` at the end."""
+    import threading
+
+    from hri.pipeline.live import run_node
+    from hri.pipeline.memory import rss_mib
+    from hri.transport.config import loopback_peer
+
+    marks: Marks = {k: {} for k in MARKS}
+    stop = threading.Event()
+    pace: list[Any] = []
+    cpu: list[float] = []
+
+    def built(b: Any) -> None:
+        _attach(b, marks, measuring)
+        if b.pace is not None:
+            pace.append(b.pace)
+        # started here, not before run_node: the process's first threads are the daemon's
+        # (run_node sets the allocator up before any thread starts)
+        threading.Thread(target=watch, daemon=True).start()
+        b.node.wait_ready(20.0)
+        ready.put(name)
+
+    def watch() -> None:
+        measuring.wait()
+        cpu.append(time.process_time())
+        p0 = replace(pace[0]) if pace else None
+        done.wait()
+        cpu.append(time.process_time())
+        p1 = replace(pace[0]) if pace else None
+        stop.set()
+        out.put((name, marks, cpu[1] - cpu[0], p0, p1, rss_mib()))
+
+    run_node(name, cfg, stop, origin=origin, transport=loopback_peer(port, cfg.transport.cell),
+             on_built=built)
+
+
+def _run_processes(args: argparse.Namespace) -> dict[str, Any]:
+    import multiprocessing as mp
+
+    from hri.pipeline.live import ARM_PHASE, PERCEPTION_ARENAS, TRIM_S
+    from hri.transport.config import free_port, loopback_hub
+    from hri.transport.session import Node
+
+    cfg = bench_config(args)
+    ctx = mp.get_context("spawn")
+    ready, out = ctx.Queue(), ctx.Queue()
+    measuring, done = ctx.Event(), ctx.Event()
+    port = free_port()
+    names = ("simulation", "controller", "safety", "perception")
+    procs = []
+    with Node(loopback_hub(port, cfg.transport.cell), "hub"):
+        origin = time.monotonic()
+        for name in names:
+            proc = ctx.Process(target=_node_process, name=f"e2e-{name}", daemon=True,
+                               args=(name, cfg, origin, port, ready, measuring, done, out))
+            proc.start()
+            procs.append(proc)
+        try:
+            for _ in names:
+                try:
+                    ready.get(timeout=120.0)
+                except queue.Empty:
+                    dead = {p.name: p.exitcode for p in procs if not p.is_alive()}
+                    return {"ok": False, "error": "a node did not come up within 120 s",
+                            "exited": dead}
+            time.sleep(args.warmup_s)
+            t0 = time.perf_counter()
+            measuring.set()
+            time.sleep(args.seconds)
+            measuring.clear()
+            wall_s = time.perf_counter() - t0
+            done.set()
+            try:
+                got = [out.get(timeout=60.0) for _ in names]
+            except queue.Empty:
+                dead = {p.name: p.exitcode for p in procs if not p.is_alive()}
+                return {"ok": False, "error": "a node sent no results (died?)", "exited": dead}
+        finally:
+            done.set()
+            for proc in procs:
+                proc.join(15.0)
+                if proc.is_alive():
+                    proc.kill()
+    marks: Marks = {k: {} for k in MARKS}
+    cpu: dict[str, float] = {}
+    rss: dict[str, float] = {}
+    p0 = p1 = None
+    for name, m, cpu_s, a, b, rss_end in got:
+        for k, v in m.items():
+            marks[k].update(v)
+        cpu[name] = cpu_s / wall_s
+        rss[name] = round(rss_end, 1)
+        if a is not None:
+            p0, p1 = a, b
+    assert p0 is not None and p1 is not None
+    every = cfg.perception.every
+    report = _report(args, marks, p1.delivered - p0.delivered,
+                     p1.dropped_stale - p0.dropped_stale, p1.unreadable - p0.unreadable,
+                     wall_s, cpu, 60.0 / every, cfg, ARM_PHASE)
+    # set by run_node in the perception process, as in the daemon
+    report["memory"] = {"malloc_arenas": PERCEPTION_ARENAS, "trim_s": TRIM_S,
+                        "rss_end_mib": rss}
+    return report
+
+
+def _run_threads(args: argparse.Namespace) -> dict[str, Any]:
+    from control.tasks.cycle import WaypointCycle
+    from hri.pipeline.live import (
+        ARM_PHASE,
+        HISTORY,
+        PERCEPTION_ARENAS,
+        TRIM_S,
+        PaceStats,
+        PlayClock,
+        paced_recording,
+        run_periodic,
+    )
+    from hri.pipeline.memory import HeapTrimmer, limit_arenas
+    from hri.pipeline.nodes.controller import ControllerNode
+    from hri.pipeline.nodes.perception import PerceptionNode, make_detector
+    from hri.pipeline.nodes.safety import SafetyNode, safety_params
+    from hri.pipeline.nodes.simulation import SimulationNode
+    from hri.pipeline.replay import Cell, build_scene
+
+    # as run_node does for the perception process, before any thread of this one allocates
+    arenas_limited = limit_arenas(PERCEPTION_ARENAS)
+    cfg = bench_config(args)
+    scene = build_scene(cfg, None)
+    every = max(1, round(scene.source.fps / args.rate_hz))
+    cfg = replace(cfg, perception=replace(cfg.perception, every=every))
+    T = cfg.controller.period_s
+    params = safety_params(cfg.safety, T)
+    task = WaypointCycle.for_robot(scene.robot, cfg.task.waypoints)
+    marks: Marks = {k: {} for k in MARKS}
+    pace = PaceStats()
+    stop = threading.Event()
+    measuring = threading.Event()
+    with Cell.loopback("bench-e2e", names=("perception", "safety", "controller",
+                                           "simulation")) as cell:
+        n = cell.nodes
+        clock = PlayClock(time.monotonic(), scene.timeline.start_s)
+        det = make_detector(cfg.perception, scene.source.recording, cfg.source.image_scale,
+                            scene.source.rig, scene.source.fps)
+        perception = PerceptionNode(cfg.perception, scene.source.rig, det, n["perception"])
+        safety = SafetyNode(cfg.safety, params, scene.robot, n["safety"], history=HISTORY)
+        ctl = ControllerNode(scene.robot, cfg.safety, params, n["controller"],
+                             task_waypoints=task.waypoints, history=HISTORY)
+        sim = SimulationNode(scene.robot, cfg.controller, task, n["simulation"],
+                             truth=scene.truth, keep_series=False)
+
+        def mark(kind: str, stamp: float) -> None:
+            if measuring.is_set():
+                marks[kind][stamp] = clock.now()
+
+        perception.on_published = lambda s: mark("perceived", s)
+        safety.on_processed = lambda s: mark("safety", s)
+        ctl.on_release = lambda s, _now: mark("released", s)
+        sim.on_apply = lambda s, _now: mark("applied", s)
+        for ready in (perception.wait_ready, safety.wait_ready, ctl.wait_ready, sim.wait_ready):
+            ready(10.0)
+
+        trimmer = HeapTrimmer(TRIM_S)
+
+        def perceive() -> None:
+            clock.origin = time.monotonic()  # play time 0 = now: frames are "captured" now
+            for item in paced_recording(scene, clock, every, stop, pace):
+                mark("taken", item.frame.stamp_s)
+                perception.step(item)
+                trimmer.maybe_trim(clock.now())  # the live perception loop's trim
+
+        def protect() -> None:
+            while not stop.is_set():
+                safety.step(0.05)
+
+        threads = [threading.Thread(target=f, daemon=True) for f in (
+            lambda: run_periodic(clock, T, ARM_PHASE * T, sim.step, stop),
+            lambda: run_periodic(clock, T, 0.0, ctl.step, stop), protect, perceive)]
+        for t in threads:
+            t.start()
+        time.sleep(args.warmup_s)
+        pace0 = replace(pace)
+        cpu0, wall0 = time.process_time(), time.perf_counter()
+        measuring.set()
+        time.sleep(args.seconds)
+        measuring.clear()
+        cpu_s, wall_s = time.process_time() - cpu0, time.perf_counter() - wall0
+        pace1 = replace(pace)
+        stop.set()
+        for t in threads:
+            t.join(10.0)
+        ctl.close()
+        sim.close()
+    report = _report(args, marks, pace1.delivered - pace0.delivered,
+                     pace1.dropped_stale - pace0.dropped_stale,
+                     pace1.unreadable - pace0.unreadable, wall_s, {"all": cpu_s / wall_s},
+                     scene.source.fps / every, cfg, ARM_PHASE)
+    report["memory"] = {"malloc_arenas": PERCEPTION_ARENAS, "accepted": arenas_limited,
+                        "trim_s": TRIM_S, "trims": trimmer.trims}
+    return report
+
+
+def _report(args: argparse.Namespace, marks: Marks, delivered: int, dropped: int,
+            unreadable: int, wall_s: float, cores: dict[str, float], input_hz: float, cfg: Any,
+            arm_phase: float) -> dict[str, Any]:
+    stages: dict[str, list[float]] = {k: [] for k in STAGES}
+    total = []
+    for s in sorted(marks["applied"]):
+        got = [marks[k].get(s) for k in MARKS]
+        if any(g is None for g in got):
+            continue
+        tk, p, f, r, a = (float(g) for g in got if g is not None)
+        total.append(a - s)
+        for name, value in zip(STAGES, (tk - s, p - tk, f - p, r - f, a - r), strict=True):
+            stages[name].append(value)
+    lat = summarize(np.asarray(total) * 1e3)
+    T = cfg.controller.period_s
+    return {
+        "latency_ms": {"p50": lat["p50"], "p99": lat["p99"], "max": lat["max"],
+                       "n": lat["n"]},
+        "stages_ms": {k: {"p50": summarize(np.asarray(v) * 1e3)["p50"],
+                          "p99": summarize(np.asarray(v) * 1e3)["p99"]}
+                      for k, v in stages.items()},
+        "frames_taken": delivered,
+        "frames_dropped_stale": dropped,
+        "frames_unreadable": unreadable,
+        "perception_rate_hz": delivered / wall_s if wall_s > 0 else 0.0,
+        "skeletons_published": len(marks["perceived"]),
+        "cpu_cores_used": cores,
+        # CPU time per frame hardly depends on the other processes of a shared machine (wall
+        # time does): the figure to set beside `hri bench perception`'s cpu_ms_per_frame
+        "perception_cpu_ms_per_frame": 1e3 * cores["perception"] * wall_s / delivered
+        if "perception" in cores and delivered else None,
+        "load_average_1min": os.getloadavg()[0], "cpu_count": os.cpu_count(),
+        "mode": args.mode, "input_hz": input_hz, "views": list(cfg.perception.views),
+        "detector": args.detector, "threads_per_worker": cfg.perception.threads,
+        "control_period_ms": T * 1e3, "arm_phase": arm_phase, "target_p99_ms": 100.0,
+        "met": bool(lat["p99"] <= 100.0),
+    }
