@@ -48,20 +48,20 @@ class KalmanParams:
     the wrong one);
     speed_rel_std: the reported velocity covariance adds (speed_rel_std · |v|)² · I to the
     filter's own: a fast estimated speed is often a noise spike or a limb accelerating, both
-    of which a constant-velocity filter's covariance does not see (Balancing eval, fast
-    profile: Spearman correlation of |velocity error| and reported std 0.23 → 0.43 at 0.75,
-    the 99 %-coverage bound p99(|err|/std) · mean(std) 2.40 → 1.90 m/s). Only what is
-    reported changes; the filter itself does not use it.
+    of which a constant-velocity filter's covariance does not see. Only what is reported
+    changes; the filter itself does not use it.
+
+    The defaults are the people pipeline's (`perception.people.PeopleConfig.kalman`).
     """
 
-    accel_std: float = 8.0
+    accel_std: float = 4.0
     init_vel_std: float = 1.0
     gate: float = CHI2_3DOF_999
     restart_after: int = 3
-    max_age_s: float = 0.5
+    max_age_s: float = 0.1
     confirm_updates: int = 1
     hide_contested: bool = False
-    speed_rel_std: float = 0.0
+    speed_rel_std: float = 0.75
 
     def __post_init__(self) -> None:
         for name in ("accel_std", "init_vel_std", "gate", "max_age_s"):

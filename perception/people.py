@@ -40,7 +40,6 @@ from perception.association import (
 )
 from perception.calibration import CameraModel, Rig
 from perception.kalman import KalmanParams, KeypointKalman
-from perception.limbs import BoneLengths, RecoveryParams, ray_measurements, recover_from_one_view
 from perception.pose.estimator import PoseEstimator
 from perception.pose.types import Detections2D
 from perception.recording import RigFrame
@@ -81,18 +80,6 @@ class PeopleConfig:
     fragment_gate_px: a tracked person's missing parts are taken from other (untracked)
     detections of the view within this distance [px] of the track's prediction (0 = off);
     depth_rel_std: relative std of a depth-map value (for keypoints placed by depth);
-    one_view_recovery: a limb keypoint triangulation left invalid whose parent is measured is
-    placed on one view's ray at the track's own bone length (`perception.limbs`), chosen by
-    the track's estimate of it when that is at most recovery_prior_age_s [s] old;
-    ray_updates: a keypoint exactly one view sees, whose Kalman keypoint is live, is fused as
-    a ray (bearing) measurement, ray_along_std_m [m] along the ray (`limbs.ray_measurements`).
-    only within ray_gate_px [px] of the keypoint's predicted projection. Both are off:
-    measured on Balancing (fast) the keypoints one view alone has are too often wrong. Ray
-    updates with cam01+cam04 and the 10 px gate: missing keypoint-frames 180 → 136, those
-    added 103 mm median, 159 p90, 206 max from the reference, reported std 282 mm median
-    (|err|/std p99 1.04), the others unchanged (48.3 → 48.6 mm); without the gate p90 652 mm;
-    with all four views the added ones were 288 mm median (std 274 mm), so only a person seen
-    in exactly two views gets them;
     lost_s / reid_s / reid_m: see the module docstring.
     """
 
@@ -112,25 +99,16 @@ class PeopleConfig:
     fix_left_right: bool = True
     fragment_gate_px: float = 12.0
     depth_rel_std: float = 0.02
-    one_view_recovery: bool = False
-    ray_updates: bool = False
-    ray_along_std_m: float = 3.0
-    ray_gate_px: float = 10.0
-    recovery_prior_age_s: float = 0.5
-    recovery: RecoveryParams = field(default_factory=RecoveryParams)
     lost_s: float = 0.5
     reid_s: float = 10.0
     reid_m: float = 0.8
     tracking: TrackingParams = field(default_factory=TrackingParams)
     association: AssociationParams = field(default_factory=AssociationParams)
-    # At 480 px high a 10 px reprojection gate is about 8 cm at 4 m; 6 px rejected views that
-    # merely disagree by the 2D noise (Balancing eval, fast: 158 of 1200 subject keypoint
-    # updates). sigma_px 3 and accel_std 4 (was 1.5 and 8): the same position error, velocity
-    # error median 0.62 → 0.52 m/s, p99 5.0 → 2.3 m/s (README / helper AB report).
+    # At 480 px high a 10 px reprojection gate is about 8 cm at 4 m; a tighter gate rejects
+    # views that merely disagree by the 2D noise (results/README.md has the measurements).
     triangulation: TriangulationParams = field(
         default_factory=lambda: TriangulationParams(max_reproj_px=10.0, sigma_px=3.0))
-    kalman: KalmanParams = field(default_factory=lambda: KalmanParams(
-        max_age_s=0.1, accel_std=4.0, speed_rel_std=0.75))
+    kalman: KalmanParams = field(default_factory=KalmanParams)
 
     def __post_init__(self) -> None:
         if self.schedule not in SCHEDULES:
@@ -179,11 +157,6 @@ class _Track:
     confidence: FloatArray
     last_centre: FloatArray = field(default_factory=lambda: np.zeros(3))  # when last seen [m]
     lost_at: FloatArray | None = None  # centroid [m] when it was lost
-    bones: BoneLengths = field(default_factory=BoneLengths)  # measured from multi-view frames
-    # keypoints whose last fused measurement was a one-view recovery
-    recovered: BoolArray = field(default_factory=lambda: np.zeros(N_KEYPOINTS, dtype=bool))
-    # when each keypoint last had a multi-view measurement fused [s]
-    last_measured_s: FloatArray = field(default_factory=lambda: np.full(N_KEYPOINTS, -np.inf))
 
 
 def look_at_point(cameras: Sequence[CameraModel]) -> FloatArray:
@@ -396,8 +369,7 @@ class PeoplePipeline:
         self._last_stamp_s: float | None = None
         self._counters: dict[str, int] = {
             "frames": 0, "skipped": 0, "network_passes": 0, "full_frame_passes": 0,
-            "kcf_updates": 0, "depth_wrong_size": 0,
-            "recovered_keypoints": 0}
+            "kcf_updates": 0, "depth_wrong_size": 0}
 
     @property
     def counters(self) -> dict[str, int]:
@@ -487,7 +459,6 @@ class PeoplePipeline:
 
         depth = self._depth_images(frame)
         fused = []
-        recovered: dict[int, BoolArray] = {}
         by_track = {p.track_id: p for p in preds}
         # detections no track took: fragments of a tracked person (split by the network)
         free = [set(range(len(o))) - {g.members[v] for g in groups
@@ -522,38 +493,15 @@ class PeoplePipeline:
             tri = plausible(tri, cfg.max_body_radius_m)
             if cfg.bone_gate:
                 tri = bones_plausible(tri)
-            trk = self.people.track(g.track_id) if pred is not None else None
-            if trk is not None and cfg.one_view_recovery:
-                # lengths from multi-view keypoints only, before this frame's recoveries
-                trk.bones.add(tri.points, tri.valid)
-                prior, prior_ok = self.people.prior(trk, cfg.recovery_prior_age_s)
-                # only keypoints that multi-view measurements no longer keep alive: a one-view
-                # recovery is less accurate than the filter's own short extrapolation
-                prior_ok &= (stamp - trk.last_measured_s) > cfg.kalman.max_age_s
-                tri, rec = recover_from_one_view(
-                    tri, [self.cameras[v] for v in vs], obs, trk.bones, prior, prior_ok,
-                    cfg.triangulation.sigma_px, cfg.triangulation.min_confidence,
-                    cfg.recovery)
-                recovered[trk.track_id] = rec
             if cfg.reach_gate:
                 tri = reach_plausible(tri, pred)
             if int(tri.valid.sum()) < cfg.min_keypoints:
                 continue
-            # with more views, a keypoint only one of them has is most likely wrong
-            if pred is not None and cfg.ray_updates and len(vs) == 2:
-                tri, ray = ray_measurements(
-                    tri, [self.cameras[v] for v in vs], obs, pred.points, pred.valid,
-                    cfg.triangulation.sigma_px, cfg.triangulation.min_confidence,
-                    cfg.ray_along_std_m, cfg.ray_gate_px)
-                recovered[pred.track_id] = recovered.get(pred.track_id, ray) | ray
-            if g.track_id in recovered:
-                recovered[g.track_id] &= tri.valid
-                self._counters["recovered_keypoints"] += int(recovered[g.track_id].sum())
             fused.append((g.track_id, tri, len(vs)))
         t6 = self._clock()
         stages["triangulation"] = 1e3 * (t6 - t5)
 
-        self.people.update(stamp, fused, recovered)
+        self.people.update(stamp, fused)
         stages["kalman"] = 1e3 * (self._clock() - t6)
         return PeopleResult(self.people.publish(stamp, frame.frame_index),
                             self.people.subject_id, stages, tuple(network_views))
@@ -669,24 +617,9 @@ class Tracks3D:
         """Return the live track of an id (None when there is none)."""
         return next((t for t in self.tracks if t.track_id == track_id), None)
 
-    def prior(self, trk: _Track, max_age_s: float) -> tuple[FloatArray, BoolArray]:
-        """Return the track's estimate (K, 3) [m] of each keypoint now and which are usable (K,).
-
-        Usable: updated at most max_age_s [s] ago, which may be older than the filter's own
-        max_age_s (a keypoint it no longer reports): a root choice needs a rough prior only.
-        """
-        kf = trk.kalman
-        now = kf.stamp_s if kf.stamp_s is not None else -np.inf
-        ok = kf.initialised & ((now - kf.last_update_s) <= max_age_s)
-        return kf.x[:, :3].copy(), np.asarray(ok)
-
     def update(self, stamp_s: float,
-               fused: Sequence[tuple[int | None, Triangulated, int]],
-               recovered: Mapping[int, BoolArray] | None = None) -> None:
-        """Fuse this frame's people: (track id or None for a new person, points, n views).
-
-        recovered: track id → keypoints of its measurement placed from one view (bookkeeping).
-        """
+               fused: Sequence[tuple[int | None, Triangulated, int]]) -> None:
+        """Fuse this frame's people: (track id or None for a new person, points, n views)."""
         by_id = {t.track_id: t for t in self.tracks}
         for track_id, tri, n_views in fused:
             known = by_id.get(track_id) if track_id is not None else None
@@ -695,11 +628,7 @@ class Tracks3D:
                     continue
                 known = self._start(tri.points, tri.valid, stamp_s)
                 by_id[known.track_id] = known
-            used = known.kalman.update(tri.points, tri.covariance, tri.valid)
-            rec = (recovered or {}).get(track_id) if track_id is not None else None
-            rec = rec if rec is not None else np.zeros(len(used), dtype=bool)
-            known.recovered = np.where(used, rec, known.recovered)
-            known.last_measured_s = np.where(used & ~rec, stamp_s, known.last_measured_s)
+            known.kalman.update(tri.points, tri.covariance, tri.valid)
             known.confidence = np.where(tri.valid, tri.confidence, known.confidence * 0.5)
             known.last_seen_s = stamp_s
             state = known.kalman.state()

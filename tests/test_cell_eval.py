@@ -58,7 +58,7 @@ def test_the_demo_cell_profile_was_measured_for_the_demo_cells_perception() -> N
     # Fails when [perception] (or the tracking defaults) change without a new cell profile:
     # hri eval cell --config configs/cell.toml --json results/profile-sources/eval-cell-demo.json
     # tools/perception_profile.py --eval ... --e2e results/profile-sources/bench-e2e-loaded.json
-    #     --uncertainty per-frame-floor --out configs/demo-cell-perception-profile.json
+    #     --uncertainty per-frame-floor --out control/safety/profiles/demo-cell.json
     assert profile_mismatch(cfg) is None
     assert load_profile(cfg.safety.profile).source_rate_hz == pytest.approx(60.0 / 6)
 

@@ -22,7 +22,7 @@ def _random_cov(rng: np.random.Generator, n: int, scale: float) -> np.ndarray:
 def test_vectorised_filter_equals_filterpy(seed: int, steps: int) -> None:
     rng = np.random.default_rng(seed)
     n = 4
-    prm = KalmanParams(accel_std=3.0, init_vel_std=0.7, gate=1e9)
+    prm = KalmanParams(accel_std=3.0, init_vel_std=0.7, gate=1e9, max_age_s=0.5, speed_rel_std=0.0)
     ours = KeypointKalman(n, prm)
     refs: list[KalmanFilter | None] = [None] * n
     kf_t: dict[int, float] = {}
@@ -167,7 +167,7 @@ def test_bad_use_is_refused() -> None:
 
 def test_reported_velocity_std_grows_with_speed() -> None:
     """speed_rel_std adds (k·|v|)² to the reported velocity covariance, nothing to the filter."""
-    plain = KeypointKalman(2, KalmanParams(accel_std=2.0))
+    plain = KeypointKalman(2, KalmanParams(accel_std=2.0, speed_rel_std=0.0))
     grown = KeypointKalman(2, KalmanParams(accel_std=2.0, speed_rel_std=0.5))
     R = np.tile(np.eye(3) * 1e-4, (2, 1, 1))
     valid = np.ones(2, bool)
