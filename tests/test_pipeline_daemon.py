@@ -125,4 +125,6 @@ def test_restart_budget_and_backoff(tmp_path: Path) -> None:
         time.sleep(0.005)
     sup.shutdown()
     assert delays == [0.01, 0.02, 0.04]
-    assert sup.failed is not None and "exited 4 times within 60.0 s" in sup.failed
+    assert sup.failed is not None
+    assert "node 'safety' failed 4 times in a row" in sup.failed
+    assert "Last run: exit status 1" in sup.failed

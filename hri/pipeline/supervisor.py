@@ -3,15 +3,20 @@
 Each node runs as ``python -m hri node NAME --config cell.toml`` in its own session (a terminal's
 Ctrl-C reaches only the supervisor, which then stops the children in order). A child that exits
 is restarted according to ``[supervisor].restart`` after an exponential backoff (initial, ×2,
-capped), reset once the child has run ``window_s``; more than ``max_restarts`` restarts within
-``window_s`` stops the daemon. On stop the simulation/arm goes first (it brakes to rest before
-exiting), then the controller, safety, perception and recorder; SIGKILL after
-``stop_timeout_s``. Everything is logged as JSON lines (``live.JsonLines``).
+capped). A run shorter than ``window_s`` is a failed run; once a node's runs failed
+``max_restarts`` + 1 times in a row (a node that fails the same way at every start) the daemon
+gives up with one line naming the node and the last error its stderr showed; a run of
+``window_s`` or longer resets the count and the backoff. On stop the simulation/arm goes first
+(it brakes to rest before exiting), then every other node at once; whatever has not exited
+``stop_timeout_s`` after the stop began is killed. The supervisor also owns the cell's hub and
+clock (`hri.pipeline.cellclock`). Everything is logged as JSON lines (``live.JsonLines``); the
+children's stderr passes through the supervisor, which keeps each one's last error line.
 """
 
 from __future__ import annotations
 
 import contextlib
+import json
 import logging
 import os
 import signal
@@ -23,8 +28,10 @@ from collections import deque
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import IO
 
 from hri.core.errors import HriError
+from hri.pipeline.cellclock import CLOCK_NODE, ClockAnnouncer
 from hri.pipeline.config import CellConfig, NodeName
 from hri.pipeline.live import HUB_ENV, ORIGIN_ENV
 from hri.transport.config import TransportConfig
@@ -41,9 +48,59 @@ class SupervisorError(HriError):
     """A node kept failing beyond the restart budget, or could not be started."""
 
 
+def error_line(line: str) -> str | None:
+    """Return the error a child's stderr line reports, or None (INFO/WARNING, traceback frame).
+
+    JSON log lines count at level ERROR or CRITICAL (their message); other text counts unless
+    indented, so a traceback gives its last line (``ValueError: ...``) and the CLI its
+    ``hri node: error: ...``.
+    """
+    text = line.strip()
+    if not text or line[:1].isspace() or text.startswith("Traceback "):
+        return None
+    if text.startswith("{"):
+        try:
+            record = json.loads(text)
+        except ValueError:
+            return text
+        if isinstance(record, dict) and "level" in record:
+            if record["level"] not in ("ERROR", "CRITICAL"):
+                return None
+            return str(record.get("msg", text))
+    return text
+
+
+class StderrTap:
+    """Copies a child's stderr to the daemon's (fd 2) and keeps its last error line."""
+
+    def __init__(self, stream: IO[bytes], out_fd: int = 2) -> None:
+        self.last_error: str | None = None
+        self._stream = stream
+        self._fd = out_fd
+        self._thread = threading.Thread(target=self._run, name="stderr-tap", daemon=True)
+        self._thread.start()
+
+    def _run(self) -> None:
+        with self._stream:
+            for raw in iter(self._stream.readline, b""):
+                with contextlib.suppress(OSError):
+                    os.write(self._fd, raw)
+                err = error_line(raw.decode("utf-8", "replace"))
+                if err is not None:
+                    self.last_error = err
+
+    def join(self, timeout_s: float) -> None:
+        """Wait for the child's stderr to close (it has exited) up to ``timeout_s``."""
+        self._thread.join(timeout_s)
+
+
 @dataclass
 class Child:
-    """One supervised node process and its restart bookkeeping."""
+    """One supervised node process and its restart bookkeeping.
+
+    failures: runs in a row shorter than ``window_s``; last_rc / last_error: how the last run
+    ended (exit status, negative: the signal) and the last error line its stderr showed.
+    """
 
     name: NodeName
     argv: list[str]
@@ -53,6 +110,10 @@ class Child:
     restart_at: float | None = None
     restarts: deque[float] = field(default_factory=deque)
     exits: int = 0
+    failures: int = 0
+    last_rc: int | None = None
+    last_error: str | None = None
+    tap: StderrTap | None = None
 
     @property
     def pid(self) -> int | None:
@@ -87,14 +148,19 @@ class Supervisor:
         self.env.setdefault("RERUN_ANALYTICS", "0")
         self.failed: str | None = None
         self._hub: Node | None = None
+        self._announcer: ClockAnnouncer | None = None
 
     # -- lifecycle -----------------------------------------------------------------------------
+    def cell_time(self) -> float:
+        """Return the cell's clock [s]: monotonic time since the daemon's origin."""
+        return time.monotonic() - self.origin
+
     def open_hub(self, transport: TransportConfig) -> None:
-        """Listen as the cell's loopback hub (unless the cell uses routers)."""
-        if transport.connect:
-            return
-        self._hub = Node(transport, "supervisor")
-        self.env[HUB_ENV] = transport.listen[0]
+        """Join the cell as its loopback hub (or through its routers) and publish its clock."""
+        self._hub = Node(transport, CLOCK_NODE)
+        if not transport.connect:
+            self.env[HUB_ENV] = transport.listen[0]
+        self._announcer = ClockAnnouncer(self._hub, self.cell_time)
 
     def start(self) -> None:
         """Start every node."""
@@ -103,10 +169,13 @@ class Supervisor:
 
     def _spawn(self, child: Child) -> None:
         try:
-            child.proc = subprocess.Popen(child.argv, env=self.env, start_new_session=True)
+            child.proc = subprocess.Popen(child.argv, env=self.env, start_new_session=True,
+                                          stderr=subprocess.PIPE)
         except OSError as exc:
             raise SupervisorError(f"node {child.name!r} could not be started "
                                   f"({' '.join(child.argv)}): {exc}") from None
+        assert child.proc.stderr is not None  # stderr=PIPE
+        child.tap = StderrTap(child.proc.stderr)
         child.started_at = self._clock()
         child.restart_at = None
         log.info("spawned", extra={"event": "spawn", "node": child.name,
@@ -121,43 +190,47 @@ class Supervisor:
                 rc = child.proc.poll()
                 if rc is None:
                     continue
-                child.exits += 1
-                ran = now - child.started_at
-                log.warning("exited", extra={"event": "exit", "node": child.name, "rc": rc,
-                                             "ran_s": round(ran, 3)})
+                self._exited(child, rc, now - child.started_at)
                 if p.restart == "never" or (p.restart == "on-failure" and rc == 0):
                     child.proc = None
                     continue
-                while child.restarts and now - child.restarts[0] > p.window_s:
-                    child.restarts.popleft()
-                if len(child.restarts) >= p.max_restarts:
-                    self.failed = (f"node {child.name!r} exited {len(child.restarts) + 1} "
-                                   f"times within {p.window_s} s (max_restarts "
-                                   f"{p.max_restarts}); giving up")
-                    log.error("giving up", extra={"event": "give_up", "node": child.name})
+                child.failures = child.failures + 1 if now - child.started_at < p.window_s \
+                    else 0
+                if child.failures > p.max_restarts:
+                    self.failed = give_up_line(child, p.window_s, p.max_restarts)
+                    log.error(self.failed, extra={"event": "give_up", "node": child.name})
                     return
-                child.backoff_s = (p.backoff_initial_s if ran >= p.window_s or not
-                                   child.backoff_s else min(2 * child.backoff_s,
-                                                            p.backoff_max_s))
+                child.backoff_s = (min(2 * child.backoff_s, p.backoff_max_s)
+                                   if child.failures > 1 else p.backoff_initial_s)
                 child.restart_at = now + child.backoff_s
                 child.restarts.append(now)
                 log.info("restart scheduled", extra={"event": "backoff", "node": child.name,
-                                                     "delay_s": child.backoff_s})
+                                                     "delay_s": child.backoff_s,
+                                                     "failures": child.failures})
             elif child.restart_at is not None and now >= child.restart_at:
                 self._spawn(child)
 
+    def _exited(self, child: Child, rc: int, ran_s: float) -> None:
+        child.exits += 1
+        child.last_rc = rc
+        if child.tap is not None:
+            child.tap.join(1.0)  # its last lines may still be in the pipe
+            child.last_error = child.tap.last_error
+        log.warning("exited", extra={"event": "exit", "node": child.name, "rc": rc,
+                                     "ran_s": round(ran_s, 3), "error": child.last_error})
+
     def run(self, stop: threading.Event, poll_s: float = 0.05) -> int:
-        """Supervise until ``stop`` is set or the restart budget is spent; then stop all."""
+        """Supervise until ``stop`` is set or a node spent its restarts; then stop all.
+
+        Returns 0 after a stop, 1 when the daemon gave up (``failed`` says why).
+        """
         try:
             while not stop.is_set() and self.failed is None:
                 self.poll()
                 stop.wait(poll_s)
         finally:
             self.shutdown()
-        if self.failed is not None:
-            log.error(self.failed, extra={"event": "failed"})
-            return 1
-        return 0
+        return 0 if self.failed is None else 1
 
     def kill(self, name: str, sig: int = signal.SIGKILL) -> int:
         """Send ``sig`` to a node (tests and tools); returns its pid."""
@@ -169,28 +242,59 @@ class Supervisor:
         return pid
 
     def shutdown(self) -> None:
-        """Stop the arm first, then every other node; SIGKILL what does not stop in time."""
-        order = [n for n in STOP_ORDER if n in self.children]
-        order += [n for n in self.children if n not in order]
-        for name in order:
-            child = self.children[name]
+        """Stop the arm first, then every other node at once; kill what outlives the timeout.
+
+        The whole stop takes at most ``stop_timeout_s`` (plus the kills): the simulation brakes
+        to rest and exits, then the others get SIGTERM together.
+        """
+        deadline = time.monotonic() + self.policy.stop_timeout_s
+        for child in self.children.values():
             child.restart_at = None
-            proc = child.proc
-            if proc is None or proc.poll() is not None:
-                continue
-            log.info("stopping", extra={"event": "stop", "node": name, "pid": proc.pid})
-            proc.send_signal(signal.SIGTERM)
-            try:
-                proc.wait(self.policy.stop_timeout_s)
-            except subprocess.TimeoutExpired:
-                log.warning("killed", extra={"event": "kill", "node": name, "pid": proc.pid})
-                proc.kill()
-                proc.wait(5.0)
+        arm = [self.children[n] for n in STOP_ORDER[:1] if n in self.children]
+        rest = [c for c in self.children.values() if c not in arm]
+        for group in (arm, rest):
+            running = [c for c in group if c.proc is not None and c.proc.poll() is None]
+            for child in running:
+                assert child.proc is not None
+                log.info("stopping", extra={"event": "stop", "node": child.name,
+                                            "pid": child.proc.pid})
+                child.proc.send_signal(signal.SIGTERM)
+            for child in running:
+                assert child.proc is not None
+                try:
+                    child.proc.wait(max(deadline - time.monotonic(), 0.0))
+                except subprocess.TimeoutExpired:
+                    log.warning("killed", extra={"event": "kill", "node": child.name,
+                                                 "pid": child.proc.pid})
+                    child.proc.kill()
+                    child.proc.wait(5.0)
+        for child in self.children.values():
+            if child.tap is not None:
+                child.tap.join(1.0)
             child.proc = None
+        if self._announcer is not None:
+            self._announcer.close()
+            self._announcer = None
         if self._hub is not None:
             with contextlib.suppress(Exception):
                 self._hub.close()
             self._hub = None
+
+
+def give_up_line(child: Child, window_s: float, max_restarts: int) -> str:
+    """Return the line the daemon ends with when ``child`` failed ``max_restarts`` + 1 times."""
+    rc = child.last_rc
+    if rc is not None and rc < 0:
+        try:
+            how = f"killed by {signal.Signals(-rc).name}"
+        except ValueError:
+            how = f"killed by signal {-rc}"
+    else:
+        how = f"exit status {rc}"
+    error = child.last_error or "no error line on its stderr"
+    return (f"node {child.name!r} failed {child.failures} times in a row, each run shorter "
+            f"than [supervisor].window_s = {window_s:g} s (max_restarts {max_restarts}); "
+            f"giving up. Last run: {how}: {error}")
 
 
 def install_stop_handlers(stop: threading.Event) -> None:
