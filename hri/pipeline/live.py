@@ -1,10 +1,12 @@
-"""Live operation: each node's own loop on the shared monotonic clock, one node per process.
+"""Live operation: each node's own loop on the cell's clock, one node per process.
 
-Play time is ``time.monotonic() − origin`` plus the source's start, with ``origin`` given by
-the supervisor (``HRI_PLAY_ORIGIN``), so every process agrees on it and a restarted source picks
-up the recording where the timeline is now. Nodes join the cell through the hub the daemon
-listens on (``HRI_HUB``, or ``[transport].listen``), or through the configured routers.
-Each loop ends when its ``stop`` event is set; the simulation then brakes the arm to rest first.
+Play time is ``time.monotonic() − origin`` plus the source's start, with ``origin`` the cell's
+(`hri.pipeline.cellclock`): given by the supervisor (``HRI_PLAY_ORIGIN``) to the nodes it
+starts, taken from the daemon's clock heartbeats by a node started alone. So every process
+agrees on it, checks that it keeps agreeing, and a restarted source picks up the recording
+where the timeline is now. Nodes join the cell through the hub the daemon listens on
+(``HRI_HUB``, or ``[transport].listen``), or through the configured routers. Each loop ends
+when its ``stop`` event is set; the simulation then brakes the arm to rest first.
 """
 
 from __future__ import annotations
@@ -27,6 +29,7 @@ import numpy as np
 from control.motion.loop import TimeTriggeredLoop
 from control.tasks.cycle import WaypointCycle
 from hri.core.errors import ConfigError, choices
+from hri.pipeline.cellclock import ClockCheck, join_cell_clock
 from hri.pipeline.config import NODE_NAMES, CellConfig
 from hri.pipeline.memory import HeapTrimmer, limit_arenas
 from hri.pipeline.nodes.controller import ControllerNode
@@ -86,11 +89,11 @@ def node_transport(cfg: CellConfig, name: str) -> TransportConfig:
     return replace(t, listen=("tcp/127.0.0.1:0",), connect=(hub,))
 
 
-def play_origin() -> float:
-    """Monotonic time [s] of play time zero (``HRI_PLAY_ORIGIN``, else now)."""
+def play_origin() -> float | None:
+    """Monotonic time [s] of the cell's time zero from ``HRI_PLAY_ORIGIN`` (None: not set)."""
     value = os.environ.get(ORIGIN_ENV)
     if value is None:
-        return time.monotonic()
+        return None
     try:
         return float(value)
     except ValueError:
@@ -196,6 +199,8 @@ def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
              on_built: Callable[[BuiltNode], None] | None = None) -> int:
     """Run one node until ``stop`` is set; returns an exit status (0: clean stop).
 
+    Exit status 1: its clock left the cell's (`cellclock.ClockCheck`). origin: the cell's time
+    zero [s, monotonic] (default: ``HRI_PLAY_ORIGIN``, else joined from the daemon's clock);
     on_built: called with the node once it is built (benchmarks attach their probes there).
     """
     if name not in NODE_NAMES:
@@ -206,15 +211,18 @@ def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
         limited = limit_arenas(PERCEPTION_ARENAS)
         log.info("allocator", extra={"node": name, "malloc_arenas": PERCEPTION_ARENAS,
                                      "accepted": limited, "trim_s": TRIM_S})
-    origin = play_origin() if origin is None else origin
     scene = build_scene(cfg, None)
-    clock = PlayClock(origin, scene.timeline.start_s)
     T = cfg.controller.period_s
     params = safety_params(cfg.safety, T)
     tcfg = transport if transport is not None else node_transport(cfg, name)
     with Node(tcfg, name) as node, AliveToken(node):
         with contextlib.suppress(Exception):
             node.wait_for_peers(1, 10.0)
+        origin = origin if origin is not None else play_origin()
+        if origin is None:  # started alone: take the daemon's clock
+            origin = join_cell_clock(node, cfg.clock.join_timeout_s)
+        check = ClockCheck(node, origin, cfg.clock.max_offset_s, lambda _why: stop.set())
+        clock = PlayClock(origin, scene.timeline.start_s)
         log.info("node started", extra={"node": name, "pid": os.getpid()})
         if on_ready is not None:
             on_ready()
@@ -273,8 +281,9 @@ def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
             sink.subscribe(node)
             stop.wait()
             sink.close()
+        check.close()
         log.info("node stopped", extra={"node": name})
-    return 0
+    return 0 if check.fault is None else 1
 
 
 PERCEPTION_ARENAS = 2
