@@ -37,6 +37,31 @@ NODE_NAMES: tuple[NodeName, ...] = get_args(NodeName)
 
 _T = TypeVar("_T")
 
+# Safe limits: past them a value switches a protection off (issue 16), so they are refused.
+MAX_PERCEPTION_AGE_S = 1.0
+"""[safety].max_perception_age_s: older perception is trusted as the scene (0.3 s by default;
+a person at the ISO 13855 2 m/s moves 2 m in 1 s)."""
+MAX_STOP_DECEL = 10.0
+"""[safety].stop_decel [m/s²]: the rule assumes every link point brakes this hard; more than
+a collaborative arm's braking shrinks the separation it keeps to nothing."""
+MAX_PERIOD_S = 0.05
+"""[controller].period_s: one decision holds for a whole period."""
+MAX_COMMAND_TIMEOUT_S = 0.1
+"""[controller].command_timeout_s: the arm keeps its last command this long on its own."""
+MIN_BRAKE_FRACTION = 0.5
+"""[controller].brake_fraction: the arm brakes at this fraction of its deceleration limits,
+while the rule assumes [safety].stop_decel; a weak brake would not stop in that distance."""
+MAX_STALL_S = 5.0
+"""[source].stall_s: a camera silent this long is reported as stopped."""
+MAX_LEASE_S = 10.0
+"""[transport].lease_s: a hung peer is declared gone after it (zenoh's default)."""
+MAX_STOP_TIMEOUT_S = 30.0
+"""[supervisor].stop_timeout_s: SIGINT/SIGTERM stops the daemon within this."""
+MAX_BACKOFF_S = 60.0
+"""[supervisor].backoff_initial_s and backoff_max_s: a node is away this long at most."""
+MAX_CLOCK_OFFSET_S = 0.05
+"""[clock].max_offset_s: the controller misjudges perception ages by up to this much."""
+
 
 def _unknown(table: Mapping[str, Any], allowed: set[str], where: str) -> None:
     extra = sorted(set(table) - allowed)
@@ -46,15 +71,17 @@ def _unknown(table: Mapping[str, Any], allowed: set[str], where: str) -> None:
 
 def _number(table: Mapping[str, Any], key: str, where: str, default: float, *,
             low: float | None = None, high: float | None = None,
-            low_open: bool = False) -> float:
+            low_open: bool = False, why: str = "") -> float:
     value = table.get(key, default)
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
         raise ConfigError(f"{where}.{key} is {value!r}; a finite number is required")
     v = float(value)
+    reason = f" ({why})" if why else ""
     if low is not None and (v <= low if low_open else v < low):
-        raise ConfigError(f"{where}.{key} is {v}; it must be {'>' if low_open else '>='} {low}")
+        raise ConfigError(f"{where}.{key} is {v}; it must be {'>' if low_open else '>='} {low}"
+                          + reason)
     if high is not None and v > high:
-        raise ConfigError(f"{where}.{key} is {v}; it must be <= {high}")
+        raise ConfigError(f"{where}.{key} is {v}; it must be <= {high}{reason}")
     return v
 
 
@@ -320,6 +347,19 @@ class SupervisorConfig:
 
 
 @dataclass(frozen=True)
+class ClockConfig:
+    """The cell's time base (`hri.pipeline.cellclock`).
+
+    max_offset_s: a node whose clock parts from the daemon's by more than this stops [s] (the
+    perception age the controller sees is off by up to this much); join_timeout_s: how long a
+    node started alone waits for the daemon's clock [s].
+    """
+
+    max_offset_s: float = 0.01
+    join_timeout_s: float = 10.0
+
+
+@dataclass(frozen=True)
 class CellConfig:
     """The whole ``cell.toml``."""
 
@@ -332,6 +372,7 @@ class CellConfig:
     task: TaskConfig = field(default_factory=TaskConfig)
     replay: ReplayConfig = field(default_factory=ReplayConfig)
     supervisor: SupervisorConfig = field(default_factory=SupervisorConfig)
+    clock: ClockConfig = field(default_factory=ClockConfig)
     path: Path | None = None
 
     def with_source(self, path: Path) -> CellConfig:
@@ -340,7 +381,7 @@ class CellConfig:
 
 
 _SECTIONS = {"transport", "source", "perception", "safety", "controller", "robot", "task",
-             "replay", "supervisor"}
+             "replay", "supervisor", "clock"}
 
 
 def _source(t: Mapping[str, Any], base: Path) -> SourceConfig:
@@ -362,7 +403,9 @@ def _source(t: Mapping[str, Any], base: Path) -> SourceConfig:
                                                             get_args(LoopMode)),
                         views=views, devices=devices,
                         fps=_number(t, "fps", w, d.fps, low=0.0, low_open=True, high=1000.0),
-                        stall_s=_number(t, "stall_s", w, d.stall_s, low=0.0, low_open=True),
+                        stall_s=_number(t, "stall_s", w, d.stall_s, low=0.0, low_open=True,
+                                        high=MAX_STALL_S,
+                                        why="a silent camera must be reported"),
                         image_scale=_number(t, "image_scale", w, d.image_scale, low=0.0,
                                             low_open=True, high=1.0))
 
@@ -399,11 +442,20 @@ def _safety(t: Mapping[str, Any], base: Path) -> SafetyConfig:
     w = "[safety]"
     d = SafetyConfig()
     _unknown(t, set(d.__dataclass_fields__), w)
+    rule = _choice(t, "rule", w, d.rule, get_args(RuleName))
+    if rule == "unguarded":
+        guarded = [r for r in get_args(RuleName) if r != "unguarded"]
+        raise ConfigError(f"{w}.rule is 'unguarded', which ignores people; accepted: "
+                          f"{choices(guarded)} ('unguarded' is a baseline of `hri eval "
+                          "safety` only)")
     return SafetyConfig(
-        rule=_choice(t, "rule", w, d.rule, get_args(RuleName)),
+        rule=rule,
         max_perception_age_s=_number(t, "max_perception_age_s", w, d.max_perception_age_s,
-                                     low=0.0, low_open=True, high=10.0),
-        stop_decel=_number(t, "stop_decel", w, d.stop_decel, low=0.0, low_open=True),
+                                     low=0.0, low_open=True, high=MAX_PERCEPTION_AGE_S,
+                                     why="older perception would still count as the scene"),
+        stop_decel=_number(t, "stop_decel", w, d.stop_decel, low=0.0, low_open=True,
+                           high=MAX_STOP_DECEL,
+                           why="the rule would count on braking no arm here has"),
         robot_z_r=_number(t, "robot_z_r", w, d.robot_z_r, low=0.0),
         sensing_z_d=_number(t, "sensing_z_d", w, d.sensing_z_d, low=0.0),
         map_every=_integer(t, "map_every", w, d.map_every, low=1),
@@ -419,16 +471,21 @@ def _controller(t: Mapping[str, Any]) -> ControllerConfig:
     w = "[controller]"
     d = ControllerConfig()
     _unknown(t, set(d.__dataclass_fields__), w)
-    period = _number(t, "period_s", w, d.period_s, low=1e-4, high=1.0)
+    period = _number(t, "period_s", w, d.period_s, low=1e-4, high=MAX_PERIOD_S,
+                     why="one decision holds for a whole period")
     step = _number(t, "physics_step_s", w, d.physics_step_s, low=1e-5, high=period)
     n = round(period / (2 * step))
     if n < 1 or abs(n * 2 * step - period) > 1e-9 * period:
         raise ConfigError(f"[controller].period_s {period} is not k x 2 x physics_step_s "
                           f"({2 * step}) for an integer k >= 1")
-    timeout = _number(t, "command_timeout_s", w, d.command_timeout_s, low=period)
+    timeout = _number(t, "command_timeout_s", w, d.command_timeout_s, low=period,
+                      high=MAX_COMMAND_TIMEOUT_S,
+                      why="the arm's watchdog: it brakes when commands stop")
     return ControllerConfig(period_s=period, physics_step_s=step,
                             brake_fraction=_number(t, "brake_fraction", w, d.brake_fraction,
-                                                   low=0.0, low_open=True, high=1.0),
+                                                   low=MIN_BRAKE_FRACTION, high=1.0,
+                                                   why="the arm must brake as hard as the "
+                                                   "speed rule counts on"),
                             command_timeout_s=timeout)
 
 
@@ -478,7 +535,7 @@ def _replay(t: Mapping[str, Any]) -> ReplayConfig:
     _unknown(t, set(d.__dataclass_fields__), w)
     return ReplayConfig(latency_s=_number(t, "latency_s", w, d.latency_s, low=0.0, high=5.0),
                         step_timeout_s=_number(t, "step_timeout_s", w, d.step_timeout_s,
-                                               low=0.0, low_open=True))
+                                               low=0.0, low_open=True, high=600.0))
 
 
 def _supervisor(t: Mapping[str, Any]) -> SupervisorConfig:
@@ -489,16 +546,41 @@ def _supervisor(t: Mapping[str, Any]) -> SupervisorConfig:
     for n in nodes:
         if n not in NODE_NAMES:
             raise ConfigError(f"{w}.nodes has {n!r}; accepted: {choices(NODE_NAMES)}")
-    initial = _number(t, "backoff_initial_s", w, d.backoff_initial_s, low=0.0, low_open=True)
+    away = "a node is away, the arm braked, that long"
+    initial = _number(t, "backoff_initial_s", w, d.backoff_initial_s, low=0.0, low_open=True,
+                      high=MAX_BACKOFF_S, why=away)
     return SupervisorConfig(
         restart=_choice(t, "restart", w, d.restart, get_args(RestartPolicy)),
         backoff_initial_s=initial,
-        backoff_max_s=_number(t, "backoff_max_s", w, d.backoff_max_s, low=initial),
-        max_restarts=_integer(t, "max_restarts", w, d.max_restarts, low=0),
-        window_s=_number(t, "window_s", w, d.window_s, low=0.0, low_open=True),
+        backoff_max_s=_number(t, "backoff_max_s", w, d.backoff_max_s, low=initial,
+                              high=MAX_BACKOFF_S, why=away),
+        max_restarts=_integer(t, "max_restarts", w, d.max_restarts, low=0, high=1000),
+        window_s=_number(t, "window_s", w, d.window_s, low=0.0, low_open=True, high=3600.0),
         stop_timeout_s=_number(t, "stop_timeout_s", w, d.stop_timeout_s, low=0.0,
-                               low_open=True),
+                               low_open=True, high=MAX_STOP_TIMEOUT_S,
+                               why="SIGINT must stop the daemon"),
         nodes=tuple(nodes))  # type: ignore[arg-type]  # each checked against NODE_NAMES
+
+
+def _clock(t: Mapping[str, Any]) -> ClockConfig:
+    w = "[clock]"
+    d = ClockConfig()
+    _unknown(t, set(d.__dataclass_fields__), w)
+    return ClockConfig(
+        max_offset_s=_number(t, "max_offset_s", w, d.max_offset_s, low=0.0, low_open=True,
+                             high=MAX_CLOCK_OFFSET_S,
+                             why="the controller would misjudge perception ages by that"),
+        join_timeout_s=_number(t, "join_timeout_s", w, d.join_timeout_s, low=0.0,
+                               low_open=True, high=600.0))
+
+
+def _transport(t: Mapping[str, Any], base_dir: Path,
+               env: Mapping[str, str] | None) -> TransportConfig:
+    out = from_table(t, base_dir=base_dir, env=env)
+    if out.lease_s is not None and out.lease_s > MAX_LEASE_S:
+        raise ConfigError(f"[transport].lease_s is {out.lease_s}; it must be <= {MAX_LEASE_S} "
+                          "(a hung node must be declared gone)")
+    return out
 
 
 def from_mapping(raw: Mapping[str, Any], *, base_dir: Path = Path("."),
@@ -514,13 +596,13 @@ def from_mapping(raw: Mapping[str, Any], *, base_dir: Path = Path("."),
         raise ConfigError(f"robot {robot.name!r} has {dof} joints; the default task is for a "
                           "7-joint arm, give [task].waypoints")
     return CellConfig(
-        transport=from_table(_table(raw, "transport"), base_dir=base_dir, env=env),
+        transport=_transport(_table(raw, "transport"), base_dir, env),
         source=_source(_table(raw, "source"), base_dir),
         perception=_perception(_table(raw, "perception")),
         safety=_safety(_table(raw, "safety"), base_dir),
         controller=_controller(_table(raw, "controller")),
         robot=robot, task=task, replay=_replay(_table(raw, "replay")),
-        supervisor=_supervisor(_table(raw, "supervisor")))
+        supervisor=_supervisor(_table(raw, "supervisor")), clock=_clock(_table(raw, "clock")))
 
 
 def load_cell_config(path: str | Path) -> CellConfig:
@@ -537,7 +619,7 @@ def load_cell_config(path: str | Path) -> CellConfig:
 
 
 __all__ = [
-    "NODE_NAMES", "CellConfig", "ControllerConfig", "PerceptionConfig", "ReplayConfig",
-    "RobotConfig", "SafetyConfig", "SourceConfig", "SupervisorConfig", "TaskConfig",
+    "NODE_NAMES", "CellConfig", "ClockConfig", "ControllerConfig", "PerceptionConfig",
+    "ReplayConfig", "RobotConfig", "SafetyConfig", "SourceConfig", "SupervisorConfig", "TaskConfig",
     "from_mapping", "load_cell_config",
 ]
