@@ -11,13 +11,16 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     """Add `hri run`."""
     parser = subparsers.add_parser(
         "run", help="run the cell as a supervised daemon (one process per node)",
-        description="Start the nodes of [supervisor].nodes as processes on zenoh (a loopback "
-        "hub on [transport].listen, or the configured routers), restart them with backoff "
-        "when they exit, log JSON lines on stderr, and on SIGINT/SIGTERM stop the arm first.")
+        description="Check the cell, start the nodes of [supervisor].nodes as processes on "
+        "zenoh (a loopback hub on [transport].listen, or the configured routers) on the cell's "
+        "clock, restart them with backoff when they exit, log JSON lines on stderr, and on "
+        "SIGINT/SIGTERM stop the arm first. Gives up (exit status 2, one line naming the node "
+        "and its last error) when a node fails [supervisor].max_restarts + 1 times in a row.")
     parser.add_argument("--config", type=Path, required=True, metavar="CELL.toml",
                         help="cell configuration (sample: configs/cell.toml)")
     parser.add_argument("--check", action="store_true",
-                        help="only validate the configuration and print what would run")
+                        help="only check the cell (configuration, recording views, task "
+                        "waypoints, [safety].profile) and print what would run")
     parser.add_argument("--rerun", type=Path, default=None, metavar="FILE",
                         help="also run the recorder node, writing FILE")
     parser.add_argument("--duration-s", type=float, default=None, metavar="S",
@@ -31,8 +34,8 @@ def run(args: argparse.Namespace) -> int:
 
     from hri.pipeline.config import load_cell_config
     from hri.pipeline.live import setup_json_logging
-    from hri.pipeline.nodes.safety import profile_mismatch
-    from hri.pipeline.supervisor import Supervisor, install_stop_handlers
+    from hri.pipeline.preflight import preflight
+    from hri.pipeline.supervisor import Supervisor, SupervisorError, install_stop_handlers
 
     cfg = load_cell_config(args.config)
     nodes = list(cfg.supervisor.nodes)
@@ -40,9 +43,10 @@ def run(args: argparse.Namespace) -> int:
     if args.rerun is not None:
         nodes.append("recorder")
         extra["recorder"] = ["--rerun", str(args.rerun)]
-    warning = profile_mismatch(cfg)
+    checked = preflight(cfg)
+    checked.raise_problems(str(args.config))
     if args.check:
-        if warning is not None:
+        for warning in checked.warnings:
             print(f"warning: {warning}")
         print(f"{args.config}: valid; nodes {', '.join(nodes)}; source {cfg.source.kind} "
               f"{cfg.source.path if cfg.source.kind == 'recording' else cfg.source.devices}; "
@@ -50,14 +54,23 @@ def run(args: argparse.Namespace) -> int:
               f"{list(cfg.transport.connect)}")
         return 0
     setup_json_logging()
-    if warning is not None:
+    for warning in checked.warnings:
         logging.getLogger("hri.run").warning("%s", warning)
     stop = threading.Event()
     install_stop_handlers(stop)
     sup = Supervisor(cfg, args.config.resolve(), nodes=nodes,
                      extra_args=extra)
     sup.open_hub(cfg.transport)
-    sup.start()
-    if args.duration_s is not None:
-        threading.Timer(args.duration_s, stop.set).start()
-    return sup.run(stop)
+    timer = threading.Timer(args.duration_s, stop.set) if args.duration_s is not None else None
+    try:
+        sup.start()
+        if timer is not None:
+            timer.start()
+        sup.run(stop)
+    finally:
+        sup.shutdown()  # (again: also when a node could not be started)
+        if timer is not None:
+            timer.cancel()  # a waiting timer thread would keep the process until the duration
+    if sup.failed is not None:
+        raise SupervisorError(sup.failed)
+    return 0
