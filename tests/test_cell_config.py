@@ -22,6 +22,23 @@ def test_sample_cell_toml_is_valid_and_matches_the_demo_defaults() -> None:
     assert cfg.safety == d.safety
     assert cfg.controller == d.controller
     assert cfg.task == d.task
+    assert cfg.supervisor == d.supervisor
+    assert cfg.clock == d.clock
+
+
+def test_the_safe_limits_themselves_are_accepted() -> None:
+    from hri.pipeline import config as c
+
+    cfg = from_mapping({
+        "controller": {"command_timeout_s": c.MAX_COMMAND_TIMEOUT_S, "period_s": 0.05,
+                       "physics_step_s": 0.001, "brake_fraction": c.MIN_BRAKE_FRACTION},
+        "safety": {"max_perception_age_s": c.MAX_PERCEPTION_AGE_S,
+                   "stop_decel": c.MAX_STOP_DECEL},
+        "supervisor": {"stop_timeout_s": c.MAX_STOP_TIMEOUT_S},
+        "transport": {"lease_s": c.MAX_LEASE_S},
+        "clock": {"max_offset_s": c.MAX_CLOCK_OFFSET_S}})
+    assert cfg.controller.command_timeout_s == c.MAX_COMMAND_TIMEOUT_S
+    assert cfg.clock.max_offset_s == c.MAX_CLOCK_OFFSET_S
 
 
 @pytest.mark.parametrize(("raw", "message"), [
@@ -70,6 +87,27 @@ def test_sample_cell_toml_is_valid_and_matches_the_demo_defaults() -> None:
     ({"transport": {"mode": "mesh"}}, "mode 'mesh' is unknown"),
     ({"transport": {"listen": ["127.0.0.1:7447"]}}, "endpoint '127.0.0.1:7447' is invalid"),
     ({"replay": {"latency_s": 9}}, "[replay].latency_s is 9.0; it must be <= 5.0"),
+    # values that would switch a protection off (issue 16)
+    ({"controller": {"command_timeout_s": 1e9}}, "[controller].command_timeout_s is "
+     "1000000000.0; it must be <= 0.1 (the arm's watchdog: it brakes when commands stop)"),
+    ({"controller": {"period_s": 1.0}}, "[controller].period_s is 1.0; it must be <= 0.05"),
+    ({"controller": {"brake_fraction": 0.01}}, "[controller].brake_fraction is 0.01; it must "
+     "be >= 0.5 (the arm must brake as hard as the speed rule counts on)"),
+    ({"safety": {"max_perception_age_s": 10}}, "[safety].max_perception_age_s is 10.0; it "
+     "must be <= 1.0 (older perception would still count as the scene)"),
+    ({"safety": {"stop_decel": 1e6}}, "[safety].stop_decel is 1000000.0; it must be <= 10.0"),
+    ({"safety": {"rule": "unguarded"}}, "[safety].rule is 'unguarded', which ignores people; "
+     "accepted: 'hri', 'ssm-classic', 'fixed-zones'"),
+    ({"source": {"stall_s": 3600}}, "[source].stall_s is 3600.0; it must be <= 5.0"),
+    ({"transport": {"lease_s": 3600}}, "[transport].lease_s is 3600.0; it must be <= 10.0"),
+    ({"supervisor": {"stop_timeout_s": 1e9}}, "[supervisor].stop_timeout_s is 1000000000.0; "
+     "it must be <= 30.0 (SIGINT must stop the daemon)"),
+    ({"supervisor": {"backoff_max_s": 1e9}}, "[supervisor].backoff_max_s is 1000000000.0; it "
+     "must be <= 60.0"),
+    ({"supervisor": {"max_restarts": 10**6}}, "[supervisor].max_restarts is 1000000; "
+     "accepted range is [0, 1000]"),
+    ({"clock": {"max_offset_s": 1.0}}, "[clock].max_offset_s is 1.0; it must be <= 0.05"),
+    ({"clock": {"skew": 1.0}}, "[clock] has unknown keys ['skew']"),
 ])
 def test_wrong_fields_are_refused_with_a_message(raw: dict[str, object], message: str) -> None:
     with pytest.raises(ConfigError) as err:
