@@ -335,7 +335,14 @@ class ReplayConfig:
 
 @dataclass(frozen=True)
 class SupervisorConfig:
-    """Daemon process policy: restart, exponential backoff [s], restart budget per window."""
+    """Daemon process policy (`hri.pipeline.supervisor`).
+
+    restart: which exits are restarted; backoff_initial_s / backoff_max_s: the wait before a
+    restart, doubling after each failed run up to the cap [s]; window_s: a run shorter than
+    this is a failed run [s] (a longer one resets the count and the backoff); max_restarts:
+    the daemon gives up after this many failed runs in a row plus one; stop_timeout_s: on
+    SIGINT/SIGTERM every node is stopped (the arm first) or killed within this [s].
+    """
 
     restart: RestartPolicy = "always"
     backoff_initial_s: float = 0.5
