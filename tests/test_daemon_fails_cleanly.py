@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 
 from hri.cli.main import main
-from hri.messages import SpeedCommand
+from hri.core.messages import SpeedCommand
 from hri.pipeline.config import CellConfig, load_cell_config
 from hri.pipeline.live import HUB_ENV, ORIGIN_ENV, PlayClock
 from hri.pipeline.supervisor import Supervisor

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from hri.errors import ConfigError, HriError
+from hri.core.errors import ConfigError, HriError
 from hri.pipeline.config import CellConfig
 
 
