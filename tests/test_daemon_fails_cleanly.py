@@ -274,3 +274,16 @@ def test_a_run_longer_than_the_window_resets_the_count() -> None:
         sup.shutdown()
     assert sup.failed is not None and "failed 2 times in a row" in sup.failed
     assert "Last run: exit status 3: no error line on its stderr" in sup.failed
+
+
+def test_the_last_error_line_of_a_childs_stderr() -> None:
+    from hri.pipeline.supervisor import error_line
+
+    assert error_line('{"t": 1.0, "level": "INFO", "msg": "node started"}') is None
+    assert error_line('{"t": 1.0, "level": "WARNING", "msg": "refused frame"}') is None
+    assert error_line('{"t": 1.0, "level": "ERROR", "msg": "clock off"}') == "clock off"
+    traceback = ["Traceback (most recent call last):", '  File "x.py", line 1, in <module>',
+                 "    boom()", "RuntimeError: boom"]
+    assert [error_line(ln) for ln in traceback] == [None, None, None, "RuntimeError: boom"]
+    assert error_line("hri node: error: no such view\n") == "hri node: error: no such view"
+    assert error_line("   \n") is None
