@@ -2,7 +2,8 @@
 
 Every section is optional; defaults give the bundled demo (Pose2Sim recording, Panda beside the
 person, zenoh on loopback). A wrong field raises ``ConfigError`` naming the section, the key,
-the value and what is accepted. Relative paths are taken from the file's folder.
+the value and what is accepted; so does a value past the safe limits below (``MAX_*``,
+``MIN_*``), which would switch a protection off. Relative paths are taken from the file's folder.
 """
 
 from __future__ import annotations
