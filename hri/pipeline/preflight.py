@@ -32,9 +32,9 @@ class Preflight:
 
 def preflight(cfg: CellConfig) -> Preflight:
     """Build what the nodes build from ``cfg`` and collect what fails (see module doc)."""
+    from control.tasks.cycle import WaypointCycle
     from hri.pipeline.nodes.safety import SafetyNode, profile_mismatch, safety_params
     from hri.pipeline.replay import build_scene
-    from hri.pipeline.task import WaypointCycle
 
     problems: list[str] = []
     warnings: list[str] = []
