@@ -90,3 +90,11 @@ def test_the_rule_catches_an_upward_import(tmp_path: Path) -> None:
     names = _imports(bad, "control.mod")
     assert [_layer(n) for n in names] == [2, 3]
     assert all(_layer(n) > _layer("control.mod") for n in names)  # type: ignore[operator]
+
+
+def test_only_the_command_layer_builds_visualisation() -> None:
+    """The pipeline takes sink factories; it never imports the rerun sink itself."""
+    for module, path in _modules():
+        if module.startswith(("hri.pipeline", "hri.transport", "perception", "control")):
+            viz = [n for n in _imports(path, module) if n.startswith("hri.viz")]
+            assert not viz, f"{module} imports {viz}"

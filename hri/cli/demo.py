@@ -6,7 +6,7 @@ import argparse
 import os
 from pathlib import Path
 
-from hri.pipeline.cli_args import add_config_argument, add_rerun_arguments
+from hri.cli.args import RerunSinks, add_config_argument, add_rerun_arguments
 
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -44,13 +44,12 @@ def run(args: argparse.Namespace) -> int:
         from hri.core.errors import ConfigError
 
         raise ConfigError(f"--frames is {frames}; it must be >= 1")
-    rrd = None if args.no_rerun or args.rerun_spawn or args.rerun_serve else args.rerun
-    summary = run_demo(frames=frames, rrd=rrd, detector=args.detector, cfg=cfg,
-                       realtime=args.realtime, spawn=args.rerun_spawn,
-                       serve_port=args.rerun_serve)
+    with RerunSinks(args, "hri-demo", "hri-demo") as sinks:
+        summary = run_demo(frames=frames, sink=sinks.factory(), detector=args.detector, cfg=cfg,
+                           realtime=args.realtime)
     print(summary.text())
-    if rrd is not None:
-        print(f"rerun recording       {rrd}  (open with: rerun {rrd})")
+    if sinks.file is not None:
+        print(f"rerun recording       {sinks.file}  (open with: rerun {sinks.file})")
     if args.summary is not None:
         summary.write(args.summary)
     return 0

@@ -33,6 +33,7 @@ def run(args: argparse.Namespace) -> int:
     import threading
 
     os.environ.setdefault("RERUN_ANALYTICS", "0")
+    from hri.cli.args import RerunSinks
     from hri.pipeline.config import CellConfig, load_cell_config
     from hri.pipeline.live import run_node, setup_json_logging
     from hri.pipeline.supervisor import install_stop_handlers
@@ -41,5 +42,7 @@ def run(args: argparse.Namespace) -> int:
     cfg = load_cell_config(args.config) if args.config is not None else CellConfig()
     stop = threading.Event()
     install_stop_handlers(stop)
-    return run_node(args.name, cfg, stop,
-                    rerun_path=None if args.rerun is None else str(args.rerun))
+    with RerunSinks(args, "hri-run", cfg.transport.cell) as sinks:
+        if args.name == "recorder" and not sinks.wanted:
+            sinks.spawn = sinks.wanted = True  # no file given: stream to a local viewer
+        return run_node(args.name, cfg, stop, recorder=sinks.factory())

@@ -6,7 +6,7 @@ import argparse
 import os
 from pathlib import Path
 
-from hri.pipeline.cli_args import add_config_argument, add_rerun_arguments
+from hri.cli.args import RerunSinks, add_config_argument, add_rerun_arguments
 
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -41,8 +41,7 @@ def run(args: argparse.Namespace) -> int:
 
     from hri.core.errors import ConfigError
     from hri.pipeline.config import CellConfig, load_cell_config
-    from hri.pipeline.replay import Scene, run_replay
-    from hri.viz.sink import RerunSink
+    from hri.pipeline.replay import run_replay
 
     cfg = load_cell_config(args.config) if args.config is not None else CellConfig()
     cfg = cfg.with_source(args.recording)
@@ -53,24 +52,9 @@ def run(args: argparse.Namespace) -> int:
         cfg = replace(cfg, perception=replace(cfg.perception, detector=args.detector))
     if args.frames is not None and args.frames < 1:
         raise ConfigError(f"--frames is {args.frames}; it must be >= 1")
-    sinks: list[RerunSink] = []
-    want = not args.no_rerun and (args.rerun is not None or args.rerun_spawn
-                                  or args.rerun_serve is not None)
-
-    def make(scene: Scene) -> RerunSink:
-        sink = RerunSink(scene.robot, scene.source.rig,
-                         path=args.rerun if not (args.rerun_spawn or args.rerun_serve) else None,
-                         spawn=args.rerun_spawn, serve_port=args.rerun_serve,
-                         application_id="hri-replay", recording_id=str(args.recording))
-        sinks.append(sink)
-        return sink
-
-    try:
+    with RerunSinks(args, "hri-replay", str(args.recording)) as sinks:
         summary = run_replay(cfg, max_frames=args.frames, realtime=args.realtime,
-                             sink=make if want else None, progress=not args.no_progress)
-    finally:
-        for s in sinks:
-            s.close()
+                             sink=sinks.factory(), progress=not args.no_progress)
     print(summary.text())
     if args.summary is not None:
         summary.write(args.summary)

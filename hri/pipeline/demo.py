@@ -9,11 +9,11 @@ arm's work is the cell's ``[task]``: by default a planned blocks task (`control.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import replace
-from pathlib import Path
 
 from hri.pipeline.config import CellConfig, DetectorKind
-from hri.pipeline.replay import Scene, run_replay
+from hri.pipeline.replay import RunSink, Scene, run_replay
 from hri.pipeline.summary import Summary
 
 DEMO_FRAMES = 3600
@@ -30,26 +30,12 @@ def demo_config(detector: DetectorKind = "people", cfg: CellConfig | None = None
     return replace(base, perception=replace(base.perception, detector=detector))
 
 
-def run_demo(*, frames: int = DEMO_FRAMES, rrd: Path | None = Path("hri-demo.rrd"),
+def run_demo(*, frames: int = DEMO_FRAMES, sink: Callable[[Scene], RunSink] | None = None,
              detector: DetectorKind = "people", cfg: CellConfig | None = None,
-             progress: bool = True, realtime: bool = False, spawn: bool = False,
-             serve_port: int | None = None) -> Summary:
-    """Run the demo and return its summary (the rerun file is closed before returning)."""
-    from hri.viz.sink import RerunSink
+             progress: bool = True, realtime: bool = False) -> Summary:
+    """Run the demo and return its summary.
 
-    sinks: list[RerunSink] = []
-
-    def make(scene: Scene) -> RerunSink:
-        sink = RerunSink(scene.robot, scene.source.rig, path=rrd if not (spawn or serve_port)
-                         else None, spawn=spawn, serve_port=serve_port,
-                         application_id="hri-demo", recording_id="hri-demo")
-        sinks.append(sink)
-        return sink
-
-    want_sink = rrd is not None or spawn or serve_port is not None
-    try:
-        return run_replay(demo_config(detector, cfg), max_frames=frames, realtime=realtime,
-                          sink=make if want_sink else None, progress=progress)
-    finally:
-        for s in sinks:
-            s.close()
+    ``sink(scene)`` builds the run's recorder (the command layer builds it and closes it).
+    """
+    return run_replay(demo_config(detector, cfg), max_frames=frames, realtime=realtime,
+                      sink=sink, progress=progress)

@@ -21,7 +21,6 @@ import threading
 import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, replace
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -37,7 +36,7 @@ from hri.pipeline.nodes.perception import PerceptionNode, make_detector
 from hri.pipeline.nodes.safety import SafetyNode, safety_params
 from hri.pipeline.nodes.simulation import SimulationNode
 from hri.pipeline.nodes.source import CameraSource, SourceItem
-from hri.pipeline.replay import Scene, build_scene
+from hri.pipeline.replay import RunSink, Scene, build_scene
 from hri.transport.config import TransportConfig, check_endpoint
 from hri.transport.health import AliveToken
 from hri.transport.session import Node
@@ -195,7 +194,8 @@ class BuiltNode:
 
 def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
              origin: float | None = None, transport: TransportConfig | None = None,
-             on_ready: Callable[[], None] | None = None, rerun_path: str | None = None,
+             on_ready: Callable[[], None] | None = None,
+             recorder: Callable[[Scene], RunSink] | None = None,
              on_built: Callable[[BuiltNode], None] | None = None) -> int:
     """Run one node until ``stop`` is set; returns an exit status (0: clean stop).
 
@@ -273,14 +273,11 @@ def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
         elif name == "simulation":
             _run_arm(cfg, scene, node, clock, stop, on_built)
         elif name == "recorder":
-            from hri.viz.sink import RerunSink
-
-            sink = RerunSink(scene.robot, scene.source.rig,
-                             path=None if rerun_path is None else Path(rerun_path),
-                             spawn=rerun_path is None)
+            if recorder is None:
+                raise ConfigError("the recorder node needs a sink (hri node recorder --rerun F)")
+            sink = recorder(scene)
             sink.subscribe(node)
             stop.wait()
-            sink.close()
         check.close()
         log.info("node stopped", extra={"node": name})
     return 0 if check.fault is None else 1
