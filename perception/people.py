@@ -105,7 +105,7 @@ class PeopleConfig:
     tracking: TrackingParams = field(default_factory=TrackingParams)
     association: AssociationParams = field(default_factory=AssociationParams)
     # At 480 px high a 10 px reprojection gate is about 8 cm at 4 m; a tighter gate rejects
-    # views that merely disagree by the 2D noise (results/README.md has the measurements).
+    # views that merely disagree by the 2D noise (results/archive/LOG.md has the measurements).
     triangulation: TriangulationParams = field(
         default_factory=lambda: TriangulationParams(max_reproj_px=10.0, sigma_px=3.0))
     kalman: KalmanParams = field(default_factory=KalmanParams)

@@ -22,7 +22,7 @@ made of the windows' latency p99. ``--analyse FILE`` recomputes these from a sav
 The JSON is rewritten after every window, so an interrupted soak still leaves its data. It
 stops by itself after ``--minutes`` (or on SIGINT/SIGTERM).
 
-    nice -n 10 .venv/bin/python tools/soak.py --minutes 30 --json results/soak-30min.json
+    nice -n 10 .venv/bin/python tools/soak.py --minutes 30 --json results/archive/soak-30min.json
 
 ``--in-process FRAMES`` instead steps the perception node's own objects (`PerceptionNode` on
 the cell's detector, no zenoh, no pacing) over FRAMES frames of the looped recording as fast

@@ -196,23 +196,21 @@ class PerceptionConfig:
     `hri.evaluation.perception.RunOptions()` defaults, what `hri bench perception` measures).
 
     kalman_accel_std: the ``people`` stage's Kalman process noise, the std of a keypoint's
-    white acceleration [m/s²] (``perception.kalman.KalmanParams.accel_std``). With 30–50 mm
-    keypoint error at 10 Hz, a large value lets every measurement's noise into the velocity
-    (measured on the demo recording at 8 m/s²: perceived speeds p99 5.6 m/s); the person's
-    real acceleration over the reaction time is bounded separately by the safety rule's
-    per-region acceleration, so this only has to track the current velocity (at 1 m/s² the
-    perceived speeds fall to p99 2.1 m/s and the error against the reference skeleton to p99
-    3.0 m/s from 5.9 m/s). kalman_max_age_gaps: a keypoint not updated for this many
-    perception periods is reported invalid (its covariance keeps growing meanwhile, so its
-    hitbox grows with it); an invalid wrist or elbow makes a hand hitbox of up to 1.35 m radius.
+    white acceleration [m/s²] (``perception.kalman.KalmanParams.accel_std``). At a decimated
+    rate a large value lets every measurement's noise into the velocity; the person's real
+    acceleration over the reaction time is bounded separately by the safety rule's per-region
+    acceleration, so this only has to track the current velocity. kalman_max_age_gaps: a
+    keypoint not updated for this many perception periods is reported invalid (its covariance
+    keeps growing meanwhile, so its hitbox grows with it).
 
     schedule: the ``people`` stage's network schedule (`perception.people.PeopleConfig.
     schedule`): ``alternate`` runs the network on half of the views each frame (KCF bridges
-    the others), ``all`` on every view each frame (twice the network passes). At a
-    decimated rate the alternate schedule leaves each view's keypoints a whole extra period
-    old: the demo cell (4 views, 10 Hz) measures 68.6 mm median, p90 220 mm with ``all``
-    against 85.8 / 333 with ``alternate`` (`hri eval cell`, results/cell-perception/), hence
-    the default.
+    the others), ``all`` on every view each frame (twice the network passes; at a decimated
+    rate the alternate schedule leaves each view's keypoints a whole extra period old).
+
+    The defaults are the demo cell's (``configs/cell.toml``: 4 views at 10 Hz on quarter-size
+    frames); what the cell does not set comes from the tracking stage's own defaults
+    (`perception.people.PeopleConfig`, `perception.builder.RunOptions`).
     """
 
     detector: DetectorKind = "people"
@@ -241,18 +239,18 @@ class SafetyConfig:
     errors; the safety suite measures the rules with such bounds); ``reported``: k · the
     reported position std and velocity_sigma for every velocity (no calibration).
 
-    profile: the perception profile JSON ``profile`` calibrates with (a path, relative to the
-    ``cell.toml``), measured for THIS cell's perception settings: the bounds are only as good
+    profile: the perception profile ``profile`` calibrates with: a shipped profile's name
+    (``demo-cell``, ``fast``: `control/safety/profiles/`) or a path relative to the
+    ``cell.toml``, measured for THIS cell's perception settings: the bounds are only as good
     as the errors they were calibrated on. `hri eval cell --config cell.toml --json E`, then
-    `tools/perception_profile.py --eval E --out P`. Default: the demo cell's
-    (``configs/demo-cell-perception-profile.json``). A profile measured for other perception
-    settings (its recorded ``people_config_sha256`` differs from the cell's) is reported by
-    `hri run --check` and the safety node's log.
+    `tools/perception_profile.py --eval E --out P`. Default: ``demo-cell``. A profile measured for
+    other perception settings (its recorded ``people_config_sha256`` differs from the cell's) is
+    reported by `hri run --check` and the safety node's log.
 
     velocity_sigma: std [m/s] of a perceived keypoint's velocity error, per axis, where no
     calibrated velocity bound exists (``reported``, or a profile without velocities); the
-    hitboxes' speed bound adds k·sigma to every closing speed. Measured for the ``people``
-    stage on the demo recording (per-axis error RMS 0.57–0.63 m/s), hence 0.6.
+    hitboxes' speed bound adds k·sigma to every closing speed (0.6: the per-axis error RMS
+    the ``people`` stage measured on the demo recording).
 
     keypoint_hold: carry a keypoint the skeletons lose for a moment forward from its last
     measurement under the human-motion bounds (`control.safety.hitboxes.KeypointHold`; the

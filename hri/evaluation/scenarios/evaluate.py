@@ -45,7 +45,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="parametric velocity error s.d. per axis (bound 2x)")
     parser.add_argument("--rate-hz", type=float, default=30.0,
                         help="perception rate [Hz] (a cell's profile: its rate, e.g. 10 for "
-                             "configs/demo-cell-perception-profile.json)")
+                             "control/safety/profiles/demo-cell.json)")
     parser.add_argument("--latency-ms", type=float, default=60.0, help="perception latency")
     parser.add_argument("--jitter-ms", type=float, default=10.0, help="latency s.d.")
     parser.add_argument("--noise-mm", type=float, default=20.0,
