@@ -39,35 +39,11 @@ from hri.pipeline.nodes.source import SourceItem
 from hri.transport.keys import Topic
 from hri.transport.session import Node
 from hri.viz.blueprint import blueprint
+from hri.viz.shapes import REGION_COLOURS, capsule_pose
 from perception.calibration import Rig
 
 FloatArray = NDArray[np.float64]
 TIMELINE = "play"
-
-# One colour per body region (RGB), sensitive regions red/orange, limbs green/blue.
-REGION_COLOURS: dict[BodyRegion, tuple[int, int, int]] = {
-    BodyRegion.HEAD: (230, 40, 40), BodyRegion.FACE: (255, 0, 80), BodyRegion.EYES: (255, 0, 160),
-    BodyRegion.NECK: (255, 120, 0), BodyRegion.TORSO: (255, 200, 0),
-    BodyRegion.UPPER_ARM: (60, 200, 60), BodyRegion.FOREARM: (40, 160, 120),
-    BodyRegion.HAND: (40, 120, 255), BodyRegion.THIGH: (150, 90, 220),
-    BodyRegion.LOWER_LEG: (110, 70, 200), BodyRegion.FOOT: (80, 80, 160),
-    BodyRegion.UNKNOWN: (128, 128, 128),
-}
-
-
-def _capsule_pose(p0: FloatArray, p1: FloatArray) -> tuple[FloatArray, FloatArray]:
-    """Lengths (n,) and quaternions (n, 4) xyzw turning +z onto p1 − p0 (rerun's capsule axis)."""
-    axis = p1 - p0
-    length = np.linalg.norm(axis, axis=1)
-    z = np.array([0.0, 0.0, 1.0])
-    u = np.where(length[:, None] > 1e-12, axis / np.maximum(length, 1e-12)[:, None], z)
-    cross = np.cross(z, u)
-    w = 1.0 + u @ z
-    quat = np.concatenate([cross, w[:, None]], axis=1)
-    flip = w < 1e-9  # pointing down: 180° about x
-    quat[flip] = (1.0, 0.0, 0.0, 0.0)
-    quat /= np.linalg.norm(quat, axis=1, keepdims=True)
-    return length, quat
 
 
 def _speed_colours(speed: FloatArray, full: float = 1.0) -> NDArray[np.uint8]:
@@ -175,7 +151,7 @@ class RerunSink:
         """Log the arm's link capsules from its measured joints."""
         self._at(msg.stamp_s)
         seg = link_segments(self.robot, np.asarray(msg.q))
-        length, quat = _capsule_pose(seg[:, 0], seg[:, 1])
+        length, quat = capsule_pose(seg[:, 0], seg[:, 1])
         self.rec.log("world/arm", self.rr.Capsules3D(
             lengths=length, radii=self.robot.radii, translations=seg[:, 0], quaternions=quat,
             colors=[(200, 200, 210)] * len(length)))
@@ -232,7 +208,7 @@ class RerunSink:
                                                              colors=[(255, 0, 0)]))
 
     def _capsules(self, hb: HitboxArrays, grey: bool = False) -> Any:
-        length, quat = _capsule_pose(hb.p0, hb.p1)
+        length, quat = capsule_pose(hb.p0, hb.p1)
         colours = ([(150, 150, 150)] * len(hb) if grey else
                    [REGION_COLOURS[BodyRegion(int(r))] for r in hb.region])
         return self.rr.Capsules3D(lengths=length, radii=hb.radius, translations=hb.p0,
@@ -297,4 +273,4 @@ def entity_rows(path: str | Path) -> dict[str, int]:
     return rows
 
 
-__all__ = ["REGION_COLOURS", "RerunSink", "entity_rows"]
+__all__ = ["RerunSink", "entity_rows"]
