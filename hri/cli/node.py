@@ -5,20 +5,21 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-NODES = ("perception", "safety", "controller", "simulation", "recorder")
+NODES = ("perception", "safety", "controller", "simulation", "recorder", "ros2")
 
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     """Add `hri node`."""
     parser = subparsers.add_parser(
         "node", help="run one pipeline node (perception, safety, controller, simulation, "
-        "recorder)",
+        "recorder, ros2)",
         description="Run one node of the cell on the cell's clock until SIGINT/SIGTERM; it "
         "joins the cell through the daemon's hub (HRI_HUB, else [transport].listen) or the "
         "configured routers. Started alone (here or on another host) it takes the clock from "
         "the daemon's heartbeats (`hri run` must be running) and stops, exit status 1, if its "
         "clock parts from the cell's by more than [clock].max_offset_s. The simulation brakes "
-        "the arm to rest before it exits.")
+        "the arm to rest before it exits; ros2 (the ROS 2 bridge, [ros2]) publishes a speed "
+        "override of 0 before it exits.")
     parser.add_argument("name", choices=NODES)
     parser.add_argument("--config", type=Path, default=None, metavar="CELL.toml",
                         help="cell configuration (default: built-in defaults)")

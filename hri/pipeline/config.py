@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 import os
 import tomllib
-from collections.abc import Mapping
+from collections.abc import Collection, Mapping
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal, TypeVar, get_args
@@ -19,7 +19,15 @@ from typing import Any, Literal, TypeVar, get_args
 from control.safety.profile import PROFILES_DIR
 from hri.core.errors import ConfigError, choices
 from hri.core.paths import demo_recording
-from hri.transport.config import TransportConfig, from_table
+from hri.ros2.graph import (
+    RELIABILITIES,
+    Reliability,
+    check_domain_id,
+    check_namespace,
+    check_node_name,
+    check_topic_name,
+)
+from hri.transport.config import TransportConfig, check_endpoint, from_table
 
 DEFAULT_CELL_PROFILE = PROFILES_DIR / "demo-cell.json"
 """The demo cell's measured perception profile (`hri eval cell`, `tools/perception_profile.py`)."""
@@ -32,7 +40,7 @@ RestartPolicy = Literal["always", "on-failure", "never"]
 UncertaintySource = Literal["profile", "reported"]
 Schedule = Literal["alternate", "all"]
 """`perception.people.SCHEDULES` (not imported: the config must load without perception)."""
-NodeName = Literal["perception", "safety", "controller", "simulation", "recorder"]
+NodeName = Literal["perception", "safety", "controller", "simulation", "recorder", "ros2"]
 TaskKind = Literal["blocks", "waypoints"]
 NODE_NAMES: tuple[NodeName, ...] = get_args(NodeName)
 
@@ -255,6 +263,10 @@ class SafetyConfig:
     keypoint_hold: carry a keypoint the skeletons lose for a moment forward from its last
     measurement under the human-motion bounds (`control.safety.hitboxes.KeypointHold`; the
     safety suite measures with it), instead of an unmeasured hitbox at once.
+
+    max_arm_state_age_s: the live controller brakes when the newest arm state is older than
+    this [s] (the arm may have moved since: at 2 rad/s, 0.1 s is 0.2 rad); the simulation
+    publishes one each period, a ROS 2 arm driver through the bridge at its own rate.
     """
 
     rule: RuleName = "hri"
@@ -268,6 +280,7 @@ class SafetyConfig:
     keypoint_hold: bool = True
     uncertainty: UncertaintySource = "profile"
     profile: Path = DEFAULT_CELL_PROFILE
+    max_arm_state_age_s: float = 0.1
 
 
 @dataclass(frozen=True)
@@ -352,6 +365,64 @@ class SupervisorConfig:
     nodes: tuple[NodeName, ...] = ("perception", "safety", "controller", "simulation")
 
 
+ROS2_ROUTER = "tcp/127.0.0.1:7447"
+"""Where rmw_zenoh's router (``ros2 run rmw_zenoh_cpp rmw_zenohd``) listens by default."""
+
+
+@dataclass(frozen=True)
+class Ros2Config:
+    """The ROS 2 bridge (`hri node ros2`): hri in a ROS 2 graph over rmw_zenoh.
+
+    The bridge joins the ROS graph with a zenoh session of its own (``mode``, ``connect`` to
+    the rmw_zenoh router, ``listen``), never the cell's: ROS peers cannot reach the cell's
+    keys through it. It is ROS node ``namespace``/``node_name`` in ``domain_id``
+    (``ROS_DOMAIN_ID``) and publishes, with ``reliability`` and keep-last ``depth``:
+    the speed override on ``speed_override_topic`` (std_msgs/msg/Float64, 0–1, like
+    ssm_safety_ros's ``/speed_ovr``) and the per-link speed limits on ``link_limits_topic``
+    (std_msgs/msg/Float64MultiArray [m/s]) ``publish_rate_hz`` times a second, 0 / zeros when
+    the controller's command is older than ``[controller].command_timeout_s`` (a ROS consumer
+    that keeps the last value must never keep a stale "go"); the hitboxes on
+    ``hitboxes_topic`` (visualization_msgs/msg/MarkerArray, markers expiring after
+    ``marker_lifetime_s``); each person's keypoints on ``people_prefix``/person_<track id>/
+    keypoints (geometry_msgs/msg/PoseArray), at most ``max_people`` at once, a person's topic
+    withdrawn ``person_timeout_s`` after the track was last seen.
+
+    arm_state: the bridge is the cell's arm-state source: it subscribes to
+    ``joint_states_topic`` (sensor_msgs/msg/JointState) and publishes the arm state of the
+    joints named ``joint_names`` (the ROS names, in the robot's joint order). That is the one
+    thing it may publish into the cell, and then the simulation node must not run. A joint
+    state older than ``joint_state_timeout_s`` is a fault: the bridge publishes no arm state
+    and a speed override of 0 until fresh ones come, and the controller brakes
+    (``[safety].max_arm_state_age_s``).
+    """
+
+    domain_id: int = 0
+    namespace: str = "/"
+    node_name: str = "hri_bridge"
+    mode: Literal["peer", "client"] = "peer"
+    connect: tuple[str, ...] = (ROS2_ROUTER,)
+    listen: tuple[str, ...] = ("tcp/127.0.0.1:0",)
+    reliability: Reliability = "reliable"
+    depth: int = 10
+    speed_override_topic: str = "/speed_ovr"
+    link_limits_topic: str = "/hri/link_speed_limits"
+    hitboxes_topic: str = "/hri/hitboxes"
+    people_prefix: str = "/hri/people"
+    publish_rate_hz: float = 50.0
+    marker_lifetime_s: float = 0.5
+    person_timeout_s: float = 2.0
+    max_people: int = 8
+    arm_state: bool = False
+    joint_states_topic: str = "/joint_states"
+    joint_names: tuple[str, ...] = ()
+    joint_state_timeout_s: float = 0.1
+
+    def transport(self) -> TransportConfig:
+        """Build the zenoh configuration of the bridge's ROS-side session."""
+        return TransportConfig(cell="ros2", mode=self.mode, listen=self.listen,
+                               connect=self.connect)
+
+
 @dataclass(frozen=True)
 class ClockConfig:
     """The cell's time base (`hri.pipeline.cellclock`).
@@ -379,6 +450,7 @@ class CellConfig:
     replay: ReplayConfig = field(default_factory=ReplayConfig)
     supervisor: SupervisorConfig = field(default_factory=SupervisorConfig)
     clock: ClockConfig = field(default_factory=ClockConfig)
+    ros2: Ros2Config = field(default_factory=Ros2Config)
     path: Path | None = None
 
     def with_source(self, path: Path) -> CellConfig:
@@ -387,7 +459,7 @@ class CellConfig:
 
 
 _SECTIONS = {"transport", "source", "perception", "safety", "controller", "robot", "task",
-             "replay", "supervisor", "clock"}
+             "replay", "supervisor", "clock", "ros2"}
 
 
 def _source(t: Mapping[str, Any], base: Path) -> SourceConfig:
@@ -470,7 +542,9 @@ def _safety(t: Mapping[str, Any], base: Path) -> SafetyConfig:
         keypoint_hold=_bool(t, "keypoint_hold", w, d.keypoint_hold),
         uncertainty=_choice(t, "uncertainty", w, d.uncertainty, get_args(UncertaintySource)),
         profile=(_profile_path(t["profile"], f"{w}.profile", base) if "profile" in t
-                 else d.profile))
+                 else d.profile),
+        max_arm_state_age_s=_number(t, "max_arm_state_age_s", w, d.max_arm_state_age_s,
+                                    low=0.0, low_open=True, high=1.0))
 
 
 def _controller(t: Mapping[str, Any]) -> ControllerConfig:
@@ -589,6 +663,85 @@ def _transport(t: Mapping[str, Any], base_dir: Path,
     return out
 
 
+def _ros2(t: Mapping[str, Any], dof: int) -> Ros2Config:
+    w = "[ros2]"
+    d = Ros2Config()
+    _unknown(t, set(d.__dataclass_fields__), w)
+    mode = _choice(t, "mode", w, d.mode, ("peer", "client"))
+    connect = tuple(check_endpoint(e) for e in _strings(t, "connect", w, d.connect))
+    listen = tuple(check_endpoint(e) for e in _strings(t, "listen", w, d.listen))
+    if mode == "client" and not connect:
+        raise ConfigError(f"{w}.mode is 'client' but {w}.connect is empty; give the rmw_zenoh "
+                          f"router, e.g. {ROS2_ROUTER!r}")
+    if not connect and not listen:
+        raise ConfigError(f"{w} has neither connect nor listen endpoints; give the rmw_zenoh "
+                          f"router in connect, e.g. {ROS2_ROUTER!r}")
+    topics = {}
+    for key in ("speed_override_topic", "link_limits_topic", "hitboxes_topic", "people_prefix",
+                "joint_states_topic"):
+        value = t.get(key, getattr(d, key))
+        topics[key] = check_topic_name(value, f"{w}.{key}")
+    named = [topics[k] for k in topics if k != "people_prefix"]
+    if len(set(named)) != len(named):
+        raise ConfigError(f"{w} topics {named} must be distinct")
+    for k, v in topics.items():
+        if k != "people_prefix" and v.startswith(topics["people_prefix"] + "/"):
+            raise ConfigError(f"{w}.{k} is {v!r}, inside people_prefix "
+                              f"{topics['people_prefix']!r} where the per-person topics live")
+    arm_state = _bool(t, "arm_state", w, d.arm_state)
+    joint_names = _strings(t, "joint_names", w, d.joint_names)
+    if arm_state and len(joint_names) != dof:
+        raise ConfigError(f"{w}.joint_names has {len(joint_names)} names but the robot has "
+                          f"{dof} joints; with arm_state = true give each joint's ROS name, in "
+                          "the robot's joint order")
+    if len(set(joint_names)) != len(joint_names):
+        raise ConfigError(f"{w}.joint_names {list(joint_names)} has repeated names")
+    reliability: Reliability = _choice(t, "reliability", w, d.reliability, RELIABILITIES)
+    return Ros2Config(
+        domain_id=check_domain_id(t.get("domain_id", d.domain_id), f"{w}.domain_id"),
+        namespace=check_namespace(t.get("namespace", d.namespace), f"{w}.namespace"),
+        node_name=check_node_name(t.get("node_name", d.node_name), f"{w}.node_name"),
+        mode=mode, connect=connect, listen=listen, reliability=reliability,
+        depth=_integer(t, "depth", w, d.depth, low=1, high=10_000),
+        speed_override_topic=topics["speed_override_topic"],
+        link_limits_topic=topics["link_limits_topic"], hitboxes_topic=topics["hitboxes_topic"],
+        people_prefix=topics["people_prefix"],
+        publish_rate_hz=_number(t, "publish_rate_hz", w, d.publish_rate_hz, low=1.0,
+                                high=1000.0),
+        marker_lifetime_s=_number(t, "marker_lifetime_s", w, d.marker_lifetime_s, low=0.0,
+                                  low_open=True, high=60.0),
+        person_timeout_s=_number(t, "person_timeout_s", w, d.person_timeout_s, low=0.0,
+                                 low_open=True, high=600.0),
+        max_people=_integer(t, "max_people", w, d.max_people, low=1, high=64),
+        arm_state=arm_state, joint_states_topic=topics["joint_states_topic"],
+        joint_names=joint_names,
+        joint_state_timeout_s=_number(t, "joint_state_timeout_s", w, d.joint_state_timeout_s,
+                                      low=0.0, low_open=True, high=1.0))
+
+
+def check_roles(cfg: CellConfig, nodes: Collection[str] | None = None) -> None:
+    """Refuse a cell whose nodes would clash: two arm-state sources, ROS on the cell's hub.
+
+    Only the simulation or the ROS 2 bridge (``[ros2].arm_state``) may publish the arm
+    state; the bridge's ROS session must not join the cell's own hub. nodes: the nodes that
+    run (default ``[supervisor].nodes``).
+    """
+    nodes = cfg.supervisor.nodes if nodes is None else nodes
+    r = cfg.ros2
+    if "ros2" in nodes and r.arm_state and "simulation" in nodes:
+        raise ConfigError("[supervisor].nodes runs both 'simulation' and 'ros2' with "
+                          "[ros2].arm_state = true: the arm state has one source; drop "
+                          "'simulation' (a ROS 2 arm driver replaces it) or set arm_state = "
+                          "false")
+    hub = set(cfg.transport.listen)
+    clash = sorted(hub & set(r.connect)) + sorted(set(cfg.transport.connect) & set(r.connect))
+    if "ros2" in nodes and clash:
+        raise ConfigError(f"[ros2].connect {list(r.connect)} reaches the cell's own zenoh "
+                          f"network at {clash}; the bridge's ROS session must join the "
+                          "rmw_zenoh router, apart from the cell (move [transport].listen to "
+                          "another port if rmw_zenohd uses 7447)")
+
+
 def from_mapping(raw: Mapping[str, Any], *, base_dir: Path = Path("."),
                  env: Mapping[str, str] | None = None) -> CellConfig:
     """Validate a parsed ``cell.toml`` (a mapping of sections) into a ``CellConfig``."""
@@ -601,14 +754,17 @@ def from_mapping(raw: Mapping[str, Any], *, base_dir: Path = Path("."),
     if "waypoints" not in _table(raw, "task") and dof != 7:
         raise ConfigError(f"robot {robot.name!r} has {dof} joints; the default task is for a "
                           "7-joint arm, give [task].waypoints")
-    return CellConfig(
+    cfg = CellConfig(
         transport=_transport(_table(raw, "transport"), base_dir, env),
         source=_source(_table(raw, "source"), base_dir),
         perception=_perception(_table(raw, "perception")),
         safety=_safety(_table(raw, "safety"), base_dir),
         controller=_controller(_table(raw, "controller")),
         robot=robot, task=task, replay=_replay(_table(raw, "replay")),
-        supervisor=_supervisor(_table(raw, "supervisor")), clock=_clock(_table(raw, "clock")))
+        supervisor=_supervisor(_table(raw, "supervisor")), clock=_clock(_table(raw, "clock")),
+        ros2=_ros2(_table(raw, "ros2"), dof))
+    check_roles(cfg)
+    return cfg
 
 
 def load_cell_config(path: str | Path) -> CellConfig:
@@ -626,6 +782,6 @@ def load_cell_config(path: str | Path) -> CellConfig:
 
 __all__ = [
     "NODE_NAMES", "CellConfig", "ClockConfig", "ControllerConfig", "PerceptionConfig",
-    "ReplayConfig", "RobotConfig", "SafetyConfig", "SourceConfig", "SupervisorConfig", "TaskConfig",
-    "from_mapping", "load_cell_config",
+    "ReplayConfig", "RobotConfig", "Ros2Config", "SafetyConfig", "SourceConfig",
+    "SupervisorConfig", "TaskConfig", "check_roles", "from_mapping", "load_cell_config",
 ]

@@ -263,7 +263,8 @@ def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
         elif name == "controller":
             task = WaypointCycle.for_task(scene.robot, cfg.task)
             ctl = ControllerNode(scene.robot, cfg.safety, params, node,
-                                 task_waypoints=task.waypoints, history=HISTORY)
+                                 task_waypoints=task.waypoints, history=HISTORY,
+                                 max_arm_state_age_s=cfg.safety.max_arm_state_age_s)
             if on_built is not None:
                 on_built(BuiltNode(name, ctl, clock))
             try:
@@ -272,6 +273,8 @@ def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
                 ctl.close()
         elif name == "simulation":
             _run_arm(cfg, scene, node, clock, stop, on_built)
+        elif name == "ros2":
+            _run_ros2(cfg, scene, node, clock, stop, on_built)
         elif name == "recorder":
             if recorder is None:
                 raise ConfigError("the recorder node needs a sink (hri node recorder --rerun F)")
@@ -386,6 +389,30 @@ def _run_arm(cfg: CellConfig, scene: Scene, node: Node, clock: PlayClock,
                                        "speed": float(np.max(np.abs(sim.sim.qd)))})
     finally:
         sim.close()
+
+
+def _run_ros2(cfg: CellConfig, scene: Scene, node: Node, clock: PlayClock,
+              stop: threading.Event,
+              on_built: Callable[[BuiltNode], None] | None = None) -> None:
+    """Run the ROS 2 bridge's loop; on stop it publishes a speed override of 0 first."""
+    from hri.pipeline.config import check_roles
+    from hri.pipeline.nodes.ros2 import Ros2BridgeNode
+    from hri.ros2.participant import RosParticipant
+
+    r = cfg.ros2
+    check_roles(cfg, (*cfg.supervisor.nodes, "ros2"))
+    with RosParticipant(r.transport(), domain_id=r.domain_id, namespace=r.namespace,
+                        node_name=r.node_name) as ros:
+        bridge = Ros2BridgeNode(r, scene.robot.dof, cfg.controller.command_timeout_s, node,
+                                ros, play_now=clock.now)
+        if on_built is not None:
+            on_built(BuiltNode("ros2", bridge, clock))
+        try:
+            run_periodic(clock, 1.0 / r.publish_rate_hz, 0.0, bridge.step, stop)
+        finally:
+            bridge.stop()
+            log.info("ros2 bridge counters", extra={"node": "ros2",
+                                                    **vars(bridge.counters)})
 
 
 __all__ = ["ARM_PHASE", "HISTORY", "BuiltNode", "JsonLines", "PaceStats", "PlayClock",

@@ -39,9 +39,10 @@ from hri.transport.session import Node
 
 log = logging.getLogger("hri.pipeline.supervisor")
 
-STOP_ORDER: tuple[NodeName, ...] = ("simulation", "controller", "safety", "perception",
-                                    "recorder")
-"""Stop the arm first: the simulation brakes to rest, then the rest may go."""
+STOP_ORDER: tuple[NodeName, ...] = ("simulation", "ros2", "controller", "safety",
+                                    "perception", "recorder")
+"""Stop the arm first: the simulation brakes to rest (the ROS 2 bridge sends a speed override
+of 0 to a real arm), then the rest may go."""
 
 
 class SupervisorError(HriError):

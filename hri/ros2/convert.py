@@ -20,7 +20,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import NDArray
@@ -48,8 +48,15 @@ MIN_LENGTH_M = 1e-6
 """A capsule shorter than this is drawn as one sphere."""
 
 
+JointStateFault = Literal["length_mismatch", "no_velocity", "missing_joint", "not_finite"]
+
+
 class JointStateError(InputDataError):
-    """A JointState cannot be the cell's arm state (a joint or its velocity is missing)."""
+    """A JointState cannot be the cell's arm state; ``reason`` names the kind of fault."""
+
+    def __init__(self, text: str, reason: JointStateFault) -> None:
+        super().__init__(text)
+        self.reason: JointStateFault = reason
 
 
 @dataclass(frozen=True)
@@ -185,19 +192,22 @@ class JointMap:
         pos = np.asarray(msg["position"], dtype=np.float64)
         vel = np.asarray(msg["velocity"], dtype=np.float64)
         if len(pos) != len(names):
-            raise JointStateError(f"JointState has {len(names)} names but {len(pos)} positions")
+            raise JointStateError(f"JointState has {len(names)} names but {len(pos)} positions",
+                                  "length_mismatch")
         if len(vel) != len(names):
             raise JointStateError(f"JointState has {len(names)} names but {len(vel)} "
-                                  "velocities; the arm state needs every joint's velocity")
+                                  "velocities; the arm state needs every joint's velocity",
+                                  "no_velocity")
         index = {n: i for i, n in enumerate(names)}
         missing = [n for n in self.names if n not in index]
         if missing:
-            raise JointStateError(f"JointState lacks joints {missing}; it has {names}")
+            raise JointStateError(f"JointState lacks joints {missing}; it has {names}",
+                                  "missing_joint")
         pick = [index[n] for n in self.names]
         q, qd = pos[pick], vel[pick]
         if not (np.all(np.isfinite(q)) and np.all(np.isfinite(qd))):
             raise JointStateError("JointState has a NaN or infinite position or velocity for "
-                                  f"one of {list(self.names)}")
+                                  f"one of {list(self.names)}", "not_finite")
         return ArmState(stamp_s=max(stamp_s, 0.0), q=q, qd=qd)
 
 

@@ -52,6 +52,8 @@ class NodeRole(enum.Enum):
     SIMULATION = "simulation"
     RECORDER = "recorder"
     SUPERVISOR = "supervisor"
+    ROS2 = "ros2"
+    """The ROS 2 bridge: publishes into the cell only the arm state of a ROS arm driver."""
 
 
 TOPIC_PUBLISHERS: dict[Topic, tuple[NodeRole, ...]] = {
@@ -60,7 +62,7 @@ TOPIC_PUBLISHERS: dict[Topic, tuple[NodeRole, ...]] = {
     Topic.SAFETY_MAP: (NodeRole.PERCEPTION, NodeRole.SAFETY),
     Topic.SPEED_LIMITS: (NodeRole.CONTROLLER,),
     Topic.COMMAND: (NodeRole.CONTROLLER,),
-    Topic.ARM_STATE: (NodeRole.SIMULATION,),
+    Topic.ARM_STATE: (NodeRole.SIMULATION, NodeRole.ROS2),
 }
 """Who may publish each data topic (heartbeats and liveliness: every authenticated node)."""
 

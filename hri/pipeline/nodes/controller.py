@@ -3,8 +3,9 @@
 Each cycle it builds the `control.safety` scene from the arm's last measured state and the
 newest perceived hitboxes and decides the time scaling (`limits.decide`). It brakes when
 perception is late (older than ``max_perception_age_s``), missing (the perception or safety
-node's liveliness token is gone: `HealthWatcher`), invalid, when no arm state came, or when its
-own clock jumps backwards. Every fault is counted and named in ``watchdog`` — none is ignored.
+node's liveliness token is gone: `HealthWatcher`), invalid, when no arm state came or the newest
+is older than ``max_arm_state_age_s``, or when its own clock jumps backwards. Every fault is
+counted and named in ``watchdog`` — none is ignored.
 
 Nominal link speeds (at time scale 1) are an upper bound. With the cell's task known (the same
 ``cell.toml``), it is the largest link speed over the task's segments, each at the synchronised
@@ -18,7 +19,7 @@ import collections
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Literal, get_args
 
 import numpy as np
 from numpy.typing import NDArray
@@ -39,9 +40,8 @@ from hri.transport.session import Node, TypedPublisher, TypedSubscriber
 FloatArray = NDArray[np.float64]
 
 Watchdog = Literal["ok", "limited", "stopped", "stale", "invalid", "missing", "no_data",
-                   "no_arm_state", "clock_jump"]
-WATCHDOG_STATES: tuple[Watchdog, ...] = ("ok", "limited", "stopped", "stale", "invalid",
-                                         "missing", "no_data", "no_arm_state", "clock_jump")
+                   "no_arm_state", "stale_arm_state", "clock_jump"]
+WATCHDOG_STATES: tuple[Watchdog, ...] = get_args(Watchdog)
 _PROBE_S = 1e-4
 
 
@@ -139,7 +139,9 @@ class ControllerNode:
     release_delay_s: a hitbox set counts as arrived only from ``stamp + release_delay_s`` on
     (lock-step replay models the pipeline latency this way, so results do not depend on how
     fast this machine is); watch: node names whose liveliness is required (empty: none);
-    history: samples kept per counter series (None: all; live nodes keep a bounded window).
+    history: samples kept per counter series (None: all; live nodes keep a bounded window);
+    max_arm_state_age_s: brake when the newest arm state is older than this [s] (the live
+    node: ``[safety].max_arm_state_age_s``; in-process runs hand one in every period).
     """
 
     def __init__(self, robot: Robot, cfg: SafetyConfig, params: SafetyParams,
@@ -147,7 +149,8 @@ class ControllerNode:
                  watch: tuple[str, ...] = ("perception", "safety"),
                  task_waypoints: FloatArray | None = None,
                  on_outcome: Callable[[ControlOutcome], None] | None = None,
-                 history: int | None = None) -> None:
+                 history: int | None = None,
+                 max_arm_state_age_s: float = math.inf) -> None:
         self.robot = robot
         self.cfg = cfg
         self.params = params
@@ -156,6 +159,7 @@ class ControllerNode:
             TaskSpeedBound(robot, task_waypoints) if task_waypoints is not None
             else (lambda q: nominal_link_speed_bound(robot, q)))
         self.release_delay_s = release_delay_s
+        self.max_arm_state_age_s = max_arm_state_age_s
         self.counters = ControllerCounters(history=history)
         self.on_outcome = on_outcome
         self.on_release: Callable[[float, float], None] | None = None
@@ -241,6 +245,8 @@ class ControllerNode:
         self._drain(now_s)
         if self._arm is None:
             return brake, "no_arm_state", math.nan, math.nan
+        if now_s - self._arm.stamp_s > self.max_arm_state_age_s:
+            return brake, "stale_arm_state", math.nan, math.nan
         gone = self._missing()
         if gone is not None:
             return brake, "missing", math.nan, math.nan
