@@ -61,22 +61,25 @@ class JointStateError(InputDataError):
 
 @dataclass(frozen=True)
 class RosClock:
-    """Play time [s] ↔ ROS time at one instant: ``wall_s`` was the wall clock at ``play_s``."""
+    """Play time ↔ ROS time at one instant: the wall clock read ``wall_ns`` at ``play_s`` [s].
+
+    wall_ns: nanoseconds since the UNIX epoch (integer: a float in seconds has only ~0.2 µs
+    resolution today).
+    """
 
     play_s: float
-    wall_s: float
+    wall_ns: int
 
     def stamp(self, t_play_s: float) -> Value:
-        """``builtin_interfaces/msg/Time`` of play time ``t_play_s``."""
-        return ros_time(self.wall_s - (self.play_s - t_play_s))
+        """Return the ``builtin_interfaces/msg/Time`` of play time ``t_play_s``."""
+        return ros_time(self.wall_ns - round((self.play_s - t_play_s) * 1e9))
 
 
-def ros_time(t_s: float) -> Value:
-    """``builtin_interfaces/msg/Time`` of ``t_s`` seconds (floored to whole nanoseconds)."""
-    ns = math.floor(t_s * 1e9)
-    if ns < 0:
-        raise ConfigError(f"time {t_s} s is before the epoch; ROS time stamps are >= 0")
-    return {"sec": ns // 1_000_000_000, "nanosec": ns % 1_000_000_000}
+def ros_time(t_ns: int) -> Value:
+    """Return the ``builtin_interfaces/msg/Time`` of ``t_ns`` nanoseconds since the epoch."""
+    if t_ns < 0:
+        raise ConfigError(f"time {t_ns} ns is before the epoch; ROS time stamps are >= 0")
+    return {"sec": t_ns // 1_000_000_000, "nanosec": t_ns % 1_000_000_000}
 
 
 def header(stamp: Value, frame_id: str) -> Value:

@@ -126,6 +126,8 @@ class RosSubscriber:
         self.type_name = type_name
         self._callback = callback
         self._lock = threading.Lock()
+        self._done = threading.Condition(self._lock)
+        self._handled = 0
         self._stats = RosReceiveStats(rejected=dict.fromkeys(ROS_REJECT_REASONS, 0))
         self._filter = SequenceFilter()
         self._sub = session.declare_subscriber(key, self._on_sample)
@@ -135,6 +137,8 @@ class RosSubscriber:
         with self._lock:
             self._stats.rejected[reason] += 1
             n = self._stats.rejected[reason]
+            self._handled += 1
+            self._done.notify_all()
         if n <= _LOG_FIRST or n % _LOG_EVERY == 0:
             log.warning("refused ROS sample on %s (%s, %d so far): %s", self.key, reason, n,
                         text)
@@ -169,6 +173,15 @@ class RosSubscriber:
             with self._lock:
                 self._stats.callback_errors += 1
             log.exception("ROS subscription callback for %s failed", self.key)
+        finally:
+            with self._lock:
+                self._handled += 1
+                self._done.notify_all()
+
+    def wait_handled(self, count: int, timeout_s: float) -> bool:
+        """Wait until ``count`` samples were refused or handed to the callback (and it returned)."""
+        with self._done:
+            return self._done.wait_for(lambda: self._handled >= count, timeout_s)
 
     def stats(self) -> RosReceiveStats:
         """Snapshot the counters (refusals only for reasons that occurred)."""

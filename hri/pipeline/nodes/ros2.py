@@ -37,7 +37,7 @@ from hri.ros2.convert import (
 from hri.ros2.graph import Attachment, Qos
 from hri.ros2.participant import RosParticipant, RosPublisher, RosSubscriber
 from hri.transport.keys import Topic
-from hri.transport.session import Node, TypedPublisher
+from hri.transport.session import Node, TypedPublisher, TypedSubscriber
 
 log = logging.getLogger("hri.ros2")
 
@@ -77,18 +77,18 @@ class Ros2BridgeNode:
 
     dof: the robot's joints (links); command_timeout_s: a command older than this [s] counts
     as none; play_now: the cell's play clock [s] (stamps the arm states it publishes);
-    wall_now: the ROS clock [s since the UNIX epoch].
+    wall_ns: the ROS clock [ns since the UNIX epoch].
     """
 
     def __init__(self, cfg: Ros2Config, dof: int, command_timeout_s: float, node: Node | None,
                  ros: RosParticipant, *, play_now: Callable[[], float],
-                 wall_now: Callable[[], float] = time.time) -> None:
+                 wall_ns: Callable[[], int] = time.time_ns) -> None:
         self.cfg = cfg
         self.dof = dof
         self.command_timeout_s = command_timeout_s
         self.ros = ros
         self._play_now = play_now
-        self._wall_now = wall_now
+        self._wall_ns = wall_ns
         self.counters = BridgeCounters()
         self._lock = threading.Lock()
         self._cmd: SpeedCommand | None = None
@@ -104,17 +104,22 @@ class Ros2BridgeNode:
         self._limits = ros.publisher(cfg.link_limits_topic, FLOAT64_ARRAY, qos)
         self._markers = ros.publisher(cfg.hitboxes_topic, MARKER_ARRAY, qos)
         self._arm_pub: TypedPublisher[ArmState] | None = None
-        self._joint_sub: RosSubscriber | None = None
+        self.joint_states: RosSubscriber | None = None
+        """The ROS subscription of the arm-state role (None without it)."""
         self._joint_map = JointMap(cfg.joint_names) if cfg.arm_state else None
+        self.inputs: dict[Topic, TypedSubscriber[Any]] = {}
+        """The cell subscriptions (commands, hitboxes, skeletons), for their counters."""
         if node is not None:
-            node.subscriber(Topic.COMMAND, callback=self._on_command, queue_size=1)
-            node.subscriber(Topic.HITBOXES, callback=self.offer_hitboxes, queue_size=1)
-            node.subscriber(Topic.SKELETONS, callback=self.offer_skeletons, queue_size=1)
+            self.inputs = {
+                Topic.COMMAND: node.subscriber(Topic.COMMAND, callback=self._on_command),
+                Topic.HITBOXES: node.subscriber(Topic.HITBOXES, callback=self.offer_hitboxes),
+                Topic.SKELETONS: node.subscriber(Topic.SKELETONS,
+                                                 callback=self.offer_skeletons)}
             if cfg.arm_state:
                 self._arm_pub = node.publisher(Topic.ARM_STATE)
         if cfg.arm_state:
-            self._joint_sub = ros.subscriber(cfg.joint_states_topic, JOINT_STATE, qos,
-                                             self._on_joint_state)
+            self.joint_states = ros.subscriber(cfg.joint_states_topic, JOINT_STATE, qos,
+                                               self._on_joint_state)
 
     # -- inputs --------------------------------------------------------------------------------
     def _on_command(self, cmd: SpeedCommand) -> None:
@@ -187,7 +192,7 @@ class Ros2BridgeNode:
                 fresh_cmd = None
         self._override.publish(speed_override(fresh_cmd))
         self._limits.publish(link_limits(fresh_cmd, self.dof))
-        clock = RosClock(play_s=now_s, wall_s=self._wall_now())
+        clock = RosClock(play_s=now_s, wall_ns=self._wall_ns())
         if hitboxes is not None:
             self._markers.publish(hitbox_markers(hitboxes, clock, self.cfg.marker_lifetime_s))
             c.hitbox_sets += 1
@@ -227,8 +232,9 @@ class Ros2BridgeNode:
         self._limits.publish(link_limits(None, self.dof))
 
     def wait_ready(self, timeout_s: float) -> bool:
-        """Wait until a ROS subscriber listens to the speed override."""
-        return self._override.wait_matched(timeout_s)
+        """Wait until ROS subscribers listen to the override, the limits and the hitboxes."""
+        return all(p.wait_matched(timeout_s) for p in (self._override, self._limits,
+                                                       self._markers))
 
 
 __all__ = ["BridgeCounters", "Ros2BridgeNode", "person_topic"]
