@@ -21,7 +21,7 @@ import pytest
 import zenoh
 
 from control.robots import get_robot
-from hri.messages import (
+from hri.core.messages import (
     ArmState,
     BodyRegion,
     Heartbeat,

@@ -15,8 +15,8 @@ from typing import Any
 import numpy as np
 import pytest
 
-from hri.errors import ConfigError
-from hri.messages import ArmState, BodyRegion, Hitbox, HitboxSet, Skeleton3D, SpeedCommand
+from hri.core.errors import ConfigError
+from hri.core.messages import ArmState, BodyRegion, Hitbox, HitboxSet, Skeleton3D, SpeedCommand
 from hri.pipeline.config import CellConfig, from_mapping
 from hri.ros2 import cdr
 from hri.ros2.convert import (
@@ -438,3 +438,15 @@ def test_max_arm_state_age_is_validated() -> None:
     with pytest.raises(ConfigError, match=r"\[safety\].max_arm_state_age_s is 0.0; it must "
                                           r"be > 0.0"):
         from_mapping({"safety": {"max_arm_state_age_s": 0.0}})
+
+
+def test_the_sample_ros2_cell_is_valid() -> None:
+    from pathlib import Path
+
+    from hri.pipeline.config import load_cell_config
+
+    cfg = load_cell_config(Path(__file__).resolve().parents[1] / "configs" / "cell-ros2.toml")
+    assert "simulation" not in cfg.supervisor.nodes and "ros2" in cfg.supervisor.nodes
+    assert cfg.ros2.arm_state and cfg.ros2.joint_names == tuple(PANDA_JOINTS)
+    assert cfg.ros2.connect == ("tcp/127.0.0.1:7447",)
+    assert cfg.transport.listen == ("tcp/127.0.0.1:7448",)

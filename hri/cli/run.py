@@ -48,10 +48,15 @@ def run(args: argparse.Namespace) -> int:
     if args.check:
         for warning in checked.warnings:
             print(f"warning: {warning}")
+        r = cfg.ros2
+        ros2 = (f"; ROS 2 domain {r.domain_id} node {r.namespace.rstrip('/')}/{r.node_name} "
+                f"connect {list(r.connect)}, arm state "
+                f"{'from ' + r.joint_states_topic if r.arm_state else 'not taken'}"
+                if "ros2" in nodes else "")
         print(f"{args.config}: valid; nodes {', '.join(nodes)}; source {cfg.source.kind} "
               f"{cfg.source.path if cfg.source.kind == 'recording' else cfg.source.devices}; "
               f"zenoh {cfg.transport.mode} listen {list(cfg.transport.listen)} connect "
-              f"{list(cfg.transport.connect)}")
+              f"{list(cfg.transport.connect)}{ros2}")
         return 0
     setup_json_logging()
     for warning in checked.warnings:
