@@ -249,10 +249,10 @@ def test_the_bridge_messages_decode_with_rosbags() -> None:
     pa = store.deserialize_cdr(cdr.encode("geometry_msgs/msg/PoseArray",
                                           person_poses(person, clock)),
                                "geometry_msgs/msg/PoseArray")
-    assert pa.header.frame_id == "world" and len(pa.poses) == 18
+    assert pa.header.frame_id == "world" and len(pa.poses) == 16  # 2 keypoints not valid
     xyz = np.array([[p.position.x, p.position.y, p.position.z] for p in pa.poses])
-    np.testing.assert_array_equal(xyz[person.valid], person.keypoints[person.valid])
-    assert np.isnan(xyz[~person.valid]).all()
+    np.testing.assert_array_equal(xyz, person.keypoints[person.valid])  # in COCO-18 order
+    assert np.isfinite(xyz).all()  # never a NaN for a ROS consumer's distances
     assert all(p.orientation.w == 1.0 for p in pa.poses)
 
 

@@ -5,8 +5,10 @@ brakes or none is fresh), the per-link speed limits (``std_msgs/msg/Float64Multi
 one per link, labelled ``links``), the hitboxes (``visualization_msgs/msg/MarkerArray``: a
 cylinder and two end spheres per capsule, one sphere where the capsule has no length, coloured
 by body region, after a DELETEALL so markers of a previous frame never linger), and a person's
-keypoints (``geometry_msgs/msg/PoseArray``, the 18 COCO-18 keypoints in `KEYPOINT_NAMES` order,
-identity orientation, NaN position where a keypoint is not valid).
+keypoints (``geometry_msgs/msg/PoseArray``: the valid ones of the 18, in `KEYPOINT_NAMES` order,
+identity orientation). A keypoint that is not valid is left out rather than sent as NaN: a ROS
+consumer computing distances must never meet a NaN (it compares as "far"), and RViz refuses a
+PoseArray holding one; the hitboxes still cover that part of the person.
 
 In: ``sensor_msgs/msg/JointState`` becomes an `ArmState` through `JointMap`, which picks the
 cell's joints by name; a message that lacks one of them, or its velocity, is refused.
@@ -27,7 +29,6 @@ from numpy.typing import NDArray
 
 from hri.core.errors import ConfigError, InputDataError
 from hri.core.messages import (
-    KEYPOINT_NAMES,
     ArmState,
     BodyRegion,
     HitboxSet,
@@ -165,11 +166,9 @@ def hitbox_markers(hb: HitboxSet, clock: RosClock, lifetime_s: float,
 
 
 def person_poses(person: Skeleton3D, clock: RosClock) -> Value:
-    """PoseArray of one person: 18 keypoints in COCO-18 order, NaN where not valid."""
-    kp = np.where(person.valid[:, None], person.keypoints, np.nan)
+    """PoseArray of one person: the valid keypoints, in COCO-18 (`KEYPOINT_NAMES`) order."""
     poses = [{"position": _point(p), "orientation": {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}}
-             for p in kp]
-    assert len(poses) == len(KEYPOINT_NAMES)
+             for p in person.keypoints[person.valid]]
     return {"header": header(clock.stamp(person.stamp_s), person.frame_id), "poses": poses}
 
 
