@@ -187,6 +187,7 @@ def test_cdr_round_trips_through_rosbags(name: str) -> None:
         ours = cdr.encode(name, value)
         theirs = bytes(store.serialize_cdr(_to_rosbags(store, name, value), name))
         assert ours == theirs  # byte for byte, alignment and string terminators included
+        assert cdr.encode(name, value, types=dict(TYPES)) == ours  # the checking path agrees
         _same(mt, cdr.decode(name, theirs), value)
         _same(mt, _from_rosbags(name, store.deserialize_cdr(ours, name)), value)
 
@@ -286,6 +287,15 @@ def test_malformed_joint_states_are_refused() -> None:
         cdr.encode("std_msgs/msg/Float64", {})
     with pytest.raises(cdr.CdrError, match="uint32 accepts"):
         cdr.encode("builtin_interfaces/msg/Time", {"sec": 0, "nanosec": -1})
+    mesh = {"filename": "", "data": []}
+    with pytest.raises(cdr.CdrError, match=r"MarkerArray.markers\[0\].frame_locked is 1; a "
+                                           "bool is required"):
+        cdr.encode("visualization_msgs/msg/MarkerArray", {"markers": [{
+            **hitbox_markers(_hitboxes(), RosClock(20.0, 10**18), 0.5)["markers"][0],
+            "frame_locked": 1, "mesh_file": mesh}]})
+    with pytest.raises(cdr.CdrError, match="frame_id contains a NUL"):
+        cdr.encode("std_msgs/msg/Header", {"stamp": {"sec": 0, "nanosec": 0},
+                                           "frame_id": "a\x00b"})
 
 
 # -- rmw_zenoh's formats, as its design documentation writes them -----------------------------

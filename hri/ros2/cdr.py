@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import struct
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -113,18 +114,146 @@ def _encode_message(w: _Writer, mt: MessageType, value: Any, where: str,
         raise CdrError(f"{where} is {type(value).__name__}; a mapping of {mt.name}'s fields "
                        "is required")
     names = [f.name for f in mt.fields]
-    extra = sorted(set(value) - set(names))
     missing = [n for n in names if n not in value]
-    if extra or missing:
-        raise CdrError(f"{where} ({mt.name}) has unknown fields {extra} and lacks {missing}; "
-                       f"accepted fields: {names}")
+    if missing:
+        raise CdrError(f"{where} ({mt.name}) lacks fields {missing}; its fields: {names}")
     for f in mt.fields:
         _encode_value(w, f.type, value[f.name], f"{where}.{f.name}", types)
 
 
+# The fast path: each type compiled once into a plan of steps over its flattened fields, runs
+# of same-size primitives packed by one struct call (no padding can fall between them). A
+# value the plan cannot pack (missing field, wrong type, out of range) is encoded again by the
+# checking path above, which says what is wrong.
+_Path = tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class _Fixed:
+    size: int
+    packer: struct.Struct
+    paths: tuple[_Path, ...]
+    bools: tuple[int, ...]
+    """Positions of the bool fields (struct's '?' would take any object)."""
+
+
+@dataclass(frozen=True)
+class _Str:
+    path: _Path
+
+
+@dataclass(frozen=True)
+class _Seq:
+    path: _Path
+    type: FieldType
+
+
+_Step = _Fixed | _Str | _Seq
+
+
+def _get(value: Any, path: _Path) -> Any:
+    for key in path:
+        value = value[key]
+    return value
+
+
+def _compile(mt: MessageType, types: Mapping[str, MessageType]) -> tuple[_Step, ...]:
+    steps: list[_Step] = []
+    run: list[tuple[str, _Path]] = []
+
+    def flush() -> None:
+        if run:
+            size = _PRIMITIVES[run[0][0]][1]
+            codes = "".join(_PRIMITIVES[k][0] for k, _ in run)
+            steps.append(_Fixed(size, struct.Struct("<" + codes), tuple(p for _, p in run),
+                                tuple(i for i, (k, _) in enumerate(run) if k == "bool")))
+            run.clear()
+
+    def add(ft: FieldType, path: _Path) -> None:
+        if ft.sequence or ft.array:
+            flush()
+            steps.append(_Seq(path, ft))
+        elif ft.base == "string":
+            flush()
+            steps.append(_Str(path))
+        elif ft.nested:
+            for f in get_type(ft.base, types).fields:
+                add(f.type, (*path, f.name))
+        else:
+            if run and _PRIMITIVES[run[0][0]][1] != _PRIMITIVES[ft.base][1]:
+                flush()
+            run.append((ft.base, path))
+
+    for f in mt.fields:
+        add(f.type, (f.name,))
+    flush()
+    return tuple(steps)
+
+
+_PLANS: dict[str, tuple[_Step, ...]] = {}
+"""Compiled plans of `TYPES` (other type tables take the checking path)."""
+
+
+def _plan(name: str) -> tuple[_Step, ...]:
+    plan = _PLANS.get(name)
+    if plan is None:
+        plan = _PLANS[name] = _compile(get_type(name), TYPES)
+    return plan
+
+
+_U32 = struct.Struct("<I")
+
+
+def _run(w: _Writer, plan: tuple[_Step, ...], value: Any) -> None:
+    buf = w.buf
+    for step in plan:
+        if isinstance(step, _Fixed):
+            vals = [_get(value, p) for p in step.paths]
+            for i in step.bools:
+                if not isinstance(vals[i], bool | np.bool_):
+                    raise TypeError("bool required")
+            buf += b"\x00" * (-(len(buf) - HEADER_BYTES) % step.size)
+            buf += step.packer.pack(*vals)
+        elif isinstance(step, _Str):
+            raw = _get(value, step.path).encode("utf-8")
+            if b"\x00" in raw:
+                raise TypeError("NUL in string")
+            buf += b"\x00" * (-(len(buf) - HEADER_BYTES) % 4)
+            buf += _U32.pack(len(raw) + 1)
+            buf += raw
+            buf += b"\x00"
+        else:
+            ft = step.type
+            items = _get(value, step.path)
+            if ft.base in _DTYPES or not ft.nested:
+                _encode_value(w, ft, items, ".".join(step.path), TYPES)
+                continue
+            if isinstance(items, str | bytes | Mapping) or not isinstance(items, Sequence):
+                raise TypeError("sequence required")
+            if ft.array and len(items) != ft.array:
+                raise TypeError("array size")
+            if ft.sequence:
+                buf += b"\x00" * (-(len(buf) - HEADER_BYTES) % 4)
+                buf += _U32.pack(len(items))
+            sub = _plan(ft.base)
+            for item in items:
+                _run(w, sub, item)
+
+
 def encode(type_name: str, value: Mapping[str, Any],
            types: Mapping[str, MessageType] = TYPES) -> bytes:
-    """Serialise ``value`` (every field of ``type_name``, by name) with the encapsulation header."""
+    """Serialise ``value`` (every field of ``type_name``, by name) with the encapsulation header.
+
+    Keys that are not fields are ignored; a missing field or a value that does not fit its
+    field raises ``CdrError`` naming the field.
+    """
+    if types is TYPES:
+        w = _Writer()
+        try:
+            _run(w, _plan(type_name), value)
+            return bytes(w.buf)
+        except (KeyError, IndexError, TypeError, struct.error, CdrError):
+            pass  # the checking path below says what is wrong
     w = _Writer()
     _encode_message(w, get_type(type_name, types), value, type_name, types)
     return bytes(w.buf)
