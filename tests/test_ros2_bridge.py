@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 import zenoh
 
-from control.robots import get_robot
+from control.arm.robots import get_robot
 from hri.core.messages import (
     ArmState,
     BodyRegion,
