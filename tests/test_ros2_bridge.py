@@ -249,7 +249,8 @@ def test_the_graph_sees_the_bridge_node_and_its_topics() -> None:
             tokens = watch.wait(lambda alive: want <= alive)
         finally:
             watch.close()
-        assert len(tokens) == 4  # node + override + limits + hitboxes (no arm-state role)
+        mine = {t for t in tokens if t.startswith(f"@ros2_lv/0/{zid}/")}
+        assert len(mine) == 4, mine  # node + override + limits + hitboxes (no arm-state role)
 
 
 def test_a_plain_joint_state_publisher_drives_the_arm_state() -> None:
