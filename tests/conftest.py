@@ -1,13 +1,22 @@
-"""Suite-wide settings: no analytics, headless MuJoCo, and no silent skips in CI."""
+"""Suite-wide settings: no analytics, headless MuJoCo, keys off the home folder, no silent
+skips in CI."""
 
 from __future__ import annotations
 
+import atexit
 import os
+import shutil
+import tempfile
 
 import pytest
 
 os.environ.setdefault("RERUN_ANALYTICS", "0")
 os.environ.setdefault("MUJOCO_GL", "egl")
+# Cells started by tests (and the node processes they spawn) keep their keys here, not in the
+# developer's ~/.local/state (`hri.transport.keyfiles`).
+_STATE = tempfile.mkdtemp(prefix="hri-test-state-")
+os.environ["XDG_STATE_HOME"] = _STATE
+atexit.register(shutil.rmtree, _STATE, ignore_errors=True)
 
 
 @pytest.hookimpl(trylast=True)

@@ -1,4 +1,8 @@
-"""Typed pub/sub over zenoh on loopback: delivery, refusal counters, discovery and liveliness."""
+"""Typed pub/sub over zenoh on loopback: delivery, refusal counters, discovery and liveliness.
+
+Each node is a role of the cell and signs with the cell's keys (`hri.transport.auth`); raw
+frames below are sealed with the legitimate sender's key, so they reach the codec's checks.
+"""
 
 from __future__ import annotations
 
@@ -10,10 +14,12 @@ import sys
 import threading
 import time
 from collections.abc import Iterator
+from pathlib import Path
 
 import numpy as np
 import pytest
 
+from hri.core.errors import ConfigError
 from hri.core.messages import (
     N_KEYPOINTS,
     ArmState,
@@ -27,9 +33,11 @@ from hri.core.messages import (
     SpeedCommand,
     SpeedLimits,
 )
+from hri.transport.auth import CellKeys
 from hri.transport.codec import encode
 from hri.transport.config import free_port, loopback_hub, loopback_peer
 from hri.transport.health import AliveToken, HealthWatcher
+from hri.transport.keyfiles import load_or_create
 from hri.transport.keys import Topic
 from hri.transport.session import Node, TransportError
 
@@ -37,21 +45,33 @@ DEADLINE_S = 10.0  # generous: 2 shared cores; nothing waits this long when thin
 CELL = "testcell"
 
 
+KEYS = CellKeys.generate(CELL)
+
+
 @pytest.fixture()
 def hub() -> Iterator[tuple[int, Node]]:
     port = free_port()
-    with Node(loopback_hub(port, CELL), "hub") as node:
+    with Node(loopback_hub(port, CELL), "supervisor", keys=KEYS) as node:
         yield port, node
 
 
+def peer(port: int, role: str, keys: CellKeys = KEYS) -> Node:
+    return Node(loopback_peer(port, CELL), role, keys=keys)
+
+
 @pytest.fixture()
-def pair(hub: tuple[int, Node]) -> Iterator[tuple[Node, Node]]:
-    port, _ = hub
-    with Node(loopback_peer(port, CELL), "alice") as a, \
-            Node(loopback_peer(port, CELL), "bob") as b:
-        a.wait_for_peers(1, DEADLINE_S)
-        b.wait_for_peers(1, DEADLINE_S)
-        yield a, b
+def cell(hub: tuple[int, Node]) -> Iterator[dict[str, Node]]:
+    """One peer per role that publishes something, plus the hub (``supervisor``) to receive."""
+    port, hub_node = hub
+    nodes = {r: peer(port, r) for r in ("perception", "safety", "controller", "simulation",
+                                        "recorder")}
+    try:
+        for n in nodes.values():
+            n.wait_for_peers(1, DEADLINE_S)
+        yield {**nodes, "supervisor": hub_node}
+    finally:
+        for n in nodes.values():
+            n.close()
 
 
 def skeleton_set(seq: int = 0) -> SkeletonSet:
@@ -76,14 +96,16 @@ SAMPLES = {
     Topic.SPEED_LIMITS: SpeedLimits(stamp_s=1.0, link_speed=np.linspace(0.1, 1.0, 7)),
     Topic.COMMAND: SpeedCommand(stamp_s=1.0, time_scale=0.25, link_speed=np.ones(7)),
     Topic.ARM_STATE: ArmState(stamp_s=1.0, q=np.arange(7.0), qd=np.zeros(7)),
-    Topic.HEARTBEAT: Heartbeat(node="alice", stamp_s=1.0),
+    Topic.HEARTBEAT: Heartbeat(node="recorder", stamp_s=1.0),
 }
+SENDER = {Topic.SKELETONS: "perception", Topic.HITBOXES: "safety", Topic.SAFETY_MAP: "safety",
+          Topic.SPEED_LIMITS: "controller", Topic.COMMAND: "controller",
+          Topic.ARM_STATE: "simulation", Topic.HEARTBEAT: "recorder"}
 
 
-def test_every_topic_delivers_its_message(pair: tuple[Node, Node]) -> None:
-    a, b = pair
-    subs = {topic: b.subscriber(topic) for topic in SAMPLES}
-    pubs = {topic: a.publisher(topic) for topic in SAMPLES}
+def test_every_topic_delivers_its_message(cell: dict[str, Node]) -> None:
+    subs = {topic: cell["supervisor"].subscriber(topic) for topic in SAMPLES}
+    pubs = {topic: cell[SENDER[topic]].publisher(topic) for topic in SAMPLES}
     for topic, msg in SAMPLES.items():
         assert pubs[topic].wait_matched(DEADLINE_S)
         pubs[topic].publish(msg)
@@ -92,16 +114,25 @@ def test_every_topic_delivers_its_message(pair: tuple[Node, Node]) -> None:
         assert subs[topic].stats().accepted == 1
 
 
-def test_publisher_refuses_wrong_type(pair: tuple[Node, Node]) -> None:
-    pub = pair[0].publisher(Topic.COMMAND)
+def test_publisher_refuses_wrong_type(cell: dict[str, Node]) -> None:
+    pub = cell["controller"].publisher(Topic.COMMAND)
     with pytest.raises(Exception, match="topic COMMAND carries SpeedCommand, got ArmState"):
         pub.publish(SAMPLES[Topic.ARM_STATE])  # type: ignore[arg-type]
 
 
-def test_sequence_numbers_and_queue(pair: tuple[Node, Node]) -> None:
-    a, b = pair
-    sub = b.subscriber(Topic.ARM_STATE, queue_size=4)
-    pub = a.publisher(Topic.ARM_STATE)
+def test_a_node_publishes_only_its_roles_topics(cell: dict[str, Node]) -> None:
+    with pytest.raises(ConfigError, match="node 'perception' may not publish HITBOXES: "
+                       "receivers accept it only from 'safety'"):
+        cell["perception"].publisher(Topic.HITBOXES)
+    with pytest.raises(ConfigError, match="may not publish COMMAND"):
+        cell["simulation"].publisher(Topic.COMMAND)
+    with pytest.raises(ConfigError, match="node name 'alice' is not a role of the cell"):
+        Node(loopback_peer(free_port(), CELL), "alice", keys=KEYS)
+
+
+def test_sequence_numbers_and_queue(cell: dict[str, Node]) -> None:
+    sub = cell["recorder"].subscriber(Topic.ARM_STATE, queue_size=4)
+    pub = cell["simulation"].publisher(Topic.ARM_STATE)
     assert pub.wait_matched(DEADLINE_S)
     for i in range(10):
         pub.publish(ArmState(stamp_s=float(i), q=np.zeros(2), qd=np.zeros(2)))
@@ -130,23 +161,29 @@ def test_sequence_numbers_and_queue(pair: tuple[Node, Node]) -> None:
     assert seqs == sorted(seqs) and len(set(seqs)) == len(seqs)
 
 
-def test_malformed_replayed_and_foreign_frames_are_counted(pair: tuple[Node, Node]) -> None:
-    a, b = pair
-    sub = b.subscriber(Topic.COMMAND)
+def test_malformed_replayed_and_foreign_frames_are_counted(cell: dict[str, Node]) -> None:
+    a = cell["controller"]
+    sub = cell["simulation"].subscriber(Topic.COMMAND)
     pub = a.publisher(Topic.COMMAND)
     assert pub.wait_matched(DEADLINE_S)
     key = a.key(Topic.COMMAND)
+    seal = a.signer.for_key(key).seal  # the controller's own key: the codec checks the rest
     good = SpeedCommand(stamp_s=1.0, time_scale=1.0, link_speed=np.ones(3))
     frame5 = encode(good, source=42, seq=5)
     raw = a.session.declare_publisher(key)
     sent = [
-        (b"\x00" * 10, "truncated"),
-        (frame5, None),
-        (frame5, "replayed"),
-        (encode(good, source=42, seq=3), "out_of_order"),
-        (frame5[:-1] + bytes([frame5[-1] ^ 1]), "bad_crc"),
-        (encode(SAMPLES[Topic.ARM_STATE], source=42, seq=6), "unexpected_type"),
-        (encode(good, source=42, seq=7), None),
+        (seal(b"\x00" * 10), "truncated"),
+        (seal(frame5), None),
+        (seal(frame5), "replayed"),
+        (seal(encode(good, source=42, seq=3)), "out_of_order"),
+        (seal(frame5[:-1] + bytes([frame5[-1] ^ 1])), "bad_crc"),
+        (seal(encode(SAMPLES[Topic.ARM_STATE], source=42, seq=6)), "unexpected_type"),
+        (b"\x00" * 10, "unsigned"),
+        (encode(good, source=43, seq=1), "unsigned"),
+        (cell["perception"].signer.for_key(key).seal(encode(good, source=44, seq=1)),
+         "wrong_sender"),
+        (seal(encode(good, source=45, seq=1))[:-1] + b"\x00", "bad_mac"),
+        (seal(encode(good, source=42, seq=7)), None),
     ]
     pub.publish(good)  # the typed publisher: another source, accepted
     first = sub.recv(DEADLINE_S)
@@ -166,10 +203,9 @@ def test_malformed_replayed_and_foreign_frames_are_counted(pair: tuple[Node, Nod
     raw.undeclare()
 
 
-def test_oversized_frames_are_refused_before_decoding(pair: tuple[Node, Node]) -> None:
-    a, b = pair
-    small = b.subscriber(Topic.ARM_STATE, max_bytes=500)
-    pub = a.publisher(Topic.ARM_STATE)
+def test_oversized_frames_are_refused_before_decoding(cell: dict[str, Node]) -> None:
+    small = cell["recorder"].subscriber(Topic.ARM_STATE, max_bytes=500)
+    pub = cell["simulation"].publisher(Topic.ARM_STATE)
     assert pub.wait_matched(DEADLINE_S)
     pub.publish(ArmState(stamp_s=1.0, q=np.zeros(100), qd=np.zeros(100)))  # ~1.7 KB
     pub.publish(ArmState(stamp_s=2.0, q=np.zeros(7), qd=np.zeros(7)))
@@ -178,19 +214,19 @@ def test_oversized_frames_are_refused_before_decoding(pair: tuple[Node, Node]) -
     assert small.stats().rejected == {"oversized": 1}
 
 
-def test_callback_errors_are_contained(pair: tuple[Node, Node]) -> None:
-    a, b = pair
+def test_callback_errors_are_contained(cell: dict[str, Node]) -> None:
+    a, b = cell["recorder"], cell["supervisor"]
     calls: queue.Queue[float] = queue.Queue()
 
     def consumer(msg: Heartbeat) -> None:
         calls.put(msg.stamp_s)
         raise RuntimeError("consumer bug")
 
-    sub = b.subscriber(Topic.HEARTBEAT, callback=consumer)
+    sub = b.subscriber(Topic.HEARTBEAT, node="recorder", callback=consumer)
     pub = a.publisher(Topic.HEARTBEAT)
     assert pub.wait_matched(DEADLINE_S)
-    pub.publish(Heartbeat(node="alice", stamp_s=1.0))
-    pub.publish(Heartbeat(node="alice", stamp_s=2.0))
+    pub.publish(Heartbeat(node="recorder", stamp_s=1.0))
+    pub.publish(Heartbeat(node="recorder", stamp_s=2.0))
     assert calls.get(timeout=DEADLINE_S) == 1.0
     assert calls.get(timeout=DEADLINE_S) == 2.0  # the first failure did not stop delivery
     assert sub.callback_errors >= 1
@@ -199,7 +235,7 @@ def test_callback_errors_are_contained(pair: tuple[Node, Node]) -> None:
 def test_peers_of_a_hub_reach_each_other(hub: tuple[int, Node]) -> None:
     # The spokes only know the hub; gossip (over the sessions, no multicast) connects them.
     port, _ = hub
-    with Node(loopback_peer(port, CELL), "p1") as p1, Node(loopback_peer(port, CELL), "p2") as p2:
+    with peer(port, "controller") as p1, peer(port, "recorder") as p2:
         sub = p2.subscriber(Topic.SPEED_LIMITS)
         pub = p1.publisher(Topic.SPEED_LIMITS)
         assert pub.wait_matched(DEADLINE_S)
@@ -209,33 +245,66 @@ def test_peers_of_a_hub_reach_each_other(hub: tuple[int, Node]) -> None:
 
 def test_wait_for_peers_reports_an_absent_hub() -> None:
     port = free_port()  # nothing listens there
-    with Node(loopback_peer(port, CELL), "lonely") as node, \
+    with peer(port, "recorder") as node, \
             pytest.raises(TransportError, match=r"reached 0 of 1 peers within 0.2 s"):
         node.wait_for_peers(1, 0.2)
 
 
-def test_watcher_sees_token_arrive_and_leave(pair: tuple[Node, Node]) -> None:
-    a, b = pair
-    early = AliveToken(a)  # declared before the watcher: reported through history
+def test_watcher_sees_token_arrive_and_leave(cell: dict[str, Node]) -> None:
+    a, b = cell["perception"], cell["supervisor"]
+    early = AliveToken(a)  # started before the watcher: its next heartbeat says so
     with HealthWatcher(b) as watcher:
-        assert watcher.wait_until("alice", True, DEADLINE_S)
+        assert watcher.wait_until("perception", True, DEADLINE_S)
         early.close()
-        assert watcher.wait_until("alice", False, DEADLINE_S)
+        assert watcher.wait_until("perception", False, DEADLINE_S)
         with AliveToken(a):
-            assert watcher.wait_until("alice", True, DEADLINE_S)
-        assert watcher.wait_until("alice", False, DEADLINE_S)
+            assert watcher.wait_until("perception", True, DEADLINE_S)
+        assert watcher.wait_until("perception", False, DEADLINE_S)
         events = []
         while (e := watcher.next_event(0.0)) is not None:
-            events.append((e.node, e.alive))
-        assert events == [("alice", True), ("alice", False), ("alice", True), ("alice", False)]
+            events.append((e.node, e.alive, e.cause))
+        # Closing says STOPPING (signed) and withdraws the token; whichever comes first counts.
+        assert [e[:2] for e in events] == [("perception", True), ("perception", False),
+                                           ("perception", True), ("perception", False)]
+        assert {e[2] for e in events if not e[1]} <= {"stopping", "token_gone"}
+
+
+def test_a_token_alone_is_not_life(cell: dict[str, Node]) -> None:
+    # Anyone may declare a liveliness token; only signed heartbeats make a node alive.
+    with HealthWatcher(cell["supervisor"]) as watcher:
+        token = cell["recorder"].session.liveliness().declare_token(
+            cell["recorder"].key(Topic.HEALTH, "perception"))
+        forged = cell["recorder"].session.declare_publisher(
+            cell["recorder"].key(Topic.HEARTBEAT, "perception"))
+        stranger = CellKeys.generate(CELL)  # the right cell, not its keys
+        with Node(loopback_peer(free_port(), CELL), "perception", keys=stranger) as other:
+            key = cell["recorder"].key(Topic.HEARTBEAT, "perception")
+            frames = [encode(Heartbeat(node="perception", stamp_s=1.0), source=9, seq=i)
+                      for i in range(3)]
+            forged.put(frames[0])  # unsigned
+            forged.put(other.signer.for_key(key).seal(frames[1]))  # another key
+            forged.put(cell["recorder"].signer.for_key(key).seal(frames[2]))  # another role
+        # A sentinel from the real recorder, on the same link, after the forgeries.
+        with AliveToken(cell["recorder"]):
+            assert watcher.wait_until("recorder", True, DEADLINE_S)
+        assert not watcher.is_alive("perception")
+        undeclare_all(token, forged)
+
+
+def undeclare_all(*entities: object) -> None:
+    for e in entities:
+        e.undeclare()  # type: ignore[attr-defined]
 
 
 CHILD = """
 import sys
+from pathlib import Path
 from hri.transport.config import loopback_peer
 from hri.transport.health import AliveToken
+from hri.transport.keyfiles import load_or_create
 from hri.transport.session import Node
-node = Node(loopback_peer(int(sys.argv[1]), sys.argv[2]), "perception")
+keys = load_or_create(sys.argv[2], Path(sys.argv[3]))
+node = Node(loopback_peer(int(sys.argv[1]), sys.argv[2]), "perception", keys=keys)
 node.wait_for_peers(1, 10.0)
 token = AliveToken(node)
 print("ready", flush=True)
@@ -243,11 +312,14 @@ sys.stdin.read()  # hold the token until killed
 """
 
 
-def test_watcher_notices_a_killed_process(hub: tuple[int, Node]) -> None:
-    port, hub_node = hub
-    with HealthWatcher(hub_node) as watcher:
+def test_watcher_notices_a_killed_process(tmp_path: Path) -> None:
+    keys = load_or_create(CELL, tmp_path / "keys")
+    port = free_port()
+    with Node(loopback_hub(port, CELL), "supervisor", keys=keys) as hub_node, \
+            HealthWatcher(hub_node, timeout_s=None) as watcher:
         child = subprocess.Popen(
-            [sys.executable, "-c", CHILD, str(port), CELL], stdin=subprocess.PIPE,
+            [sys.executable, "-c", CHILD, str(port), CELL, str(tmp_path / "keys")],
+            stdin=subprocess.PIPE,
             stdout=subprocess.PIPE, text=True, env={**os.environ, "RUST_LOG": "off"})
         try:
             lines: queue.Queue[str] = queue.Queue()
@@ -256,8 +328,13 @@ def test_watcher_notices_a_killed_process(hub: tuple[int, Node]) -> None:
                              daemon=True).start()
             assert lines.get(timeout=30.0).strip() == "ready"
             assert watcher.wait_until("perception", True, DEADLINE_S)
+            while watcher.next_event(0.0) is not None:
+                pass
             child.send_signal(signal.SIGKILL)
-            assert watcher.wait_until("perception", False, DEADLINE_S)
+            event = watcher.next_event(DEADLINE_S)
+            # No heartbeat timeout here: the closed link itself says the process is gone.
+            assert event is not None and event.node == "perception" and not event.alive
+            assert event.cause in ("link_closed", "token_gone")
         finally:
             child.kill()
             child.wait(timeout=DEADLINE_S)
@@ -278,3 +355,6 @@ def test_bench_transport_runs_between_two_processes() -> None:
     assert all(1 <= n <= 5 for n in received)
     assert result["ok"] is (min(received) == 5)
     assert result["latency_us"]["p50"] > 0 and result["liveliness_loss_ms"]["n"] == 1
+    assert result["liveliness_loss_forged_token_ms"]["n"] == 1
+    for name, cost in result["auth"].items():
+        assert cost["sign_us"]["p50"] > 0 and cost["verify_us"]["p50"] > 0, name

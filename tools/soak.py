@@ -201,7 +201,7 @@ def main() -> int:
     os.environ.setdefault("RERUN_ANALYTICS", "0")
     from hri.core.messages import SpeedCommand
     from hri.pipeline.config import CellConfig, load_cell_config
-    from hri.pipeline.live import PlayClock
+    from hri.pipeline.live import PlayClock, cell_keys
     from hri.pipeline.supervisor import Supervisor, install_stop_handlers
     from hri.transport.config import free_port, loopback_hub, loopback_peer
     from hri.transport.health import HealthWatcher
@@ -246,7 +246,9 @@ def main() -> int:
     }
     t0 = time.monotonic()
     end = t0 + 60.0 * args.minutes
-    with Node(loopback_peer(port, cfg.transport.cell), "soak") as watcher_node:
+    # The observer checks what it receives with the cell's keys, as every node does.
+    with Node(loopback_peer(port, cfg.transport.cell), "recorder",
+              keys=cell_keys(cfg)) as watcher_node:
         sub = watcher_node.subscriber(Topic.COMMAND, callback=on_command)
         health = HealthWatcher(watcher_node)
         lost: dict[str, int] = {}

@@ -44,8 +44,10 @@ BoolArray = NDArray[np.bool_]
 RejectReason = Literal[
     "truncated", "oversized", "bad_magic", "wrong_version", "wrong_type", "bad_crc",
     "bad_layout", "invalid_value", "unexpected_type", "out_of_order", "replayed",
+    "unsigned", "wrong_sender", "bad_mac",
 ]
-"""Why a message was refused; receivers count rejections per reason."""
+"""Why a message was refused; receivers count rejections per reason. The last three are the
+sender check (`hri.transport.auth`), made before the frame is decoded."""
 REJECT_REASONS: tuple[RejectReason, ...] = get_args(RejectReason)
 
 

@@ -5,8 +5,10 @@ Play time is ``time.monotonic() − origin`` plus the source's start, with ``ori
 starts, taken from the daemon's clock heartbeats by a node started alone. So every process
 agrees on it, checks that it keeps agreeing, and a restarted source picks up the recording
 where the timeline is now. Nodes join the cell through the hub the daemon listens on
-(``HRI_HUB``, or ``[transport].listen``), or through the configured routers. Each loop ends
-when its ``stop`` event is set; the simulation then brakes the arm to rest first.
+(``HRI_HUB``, or ``[transport].listen``), or through the configured routers. Every node signs
+with its role's key from the cell's key folder (`hri.transport.keyfiles`; created at the
+cell's first start) and checks what it receives. Each loop ends when its ``stop`` event is
+set; the simulation then brakes the arm to rest first.
 """
 
 from __future__ import annotations
@@ -37,8 +39,10 @@ from hri.pipeline.nodes.safety import SafetyNode, safety_params
 from hri.pipeline.nodes.simulation import SimulationNode
 from hri.pipeline.nodes.source import CameraSource, SourceItem
 from hri.pipeline.replay import RunSink, Scene, build_scene
-from hri.transport.config import TransportConfig, check_endpoint
+from hri.transport.auth import CellKeys
+from hri.transport.config import TransportConfig, check_endpoint, is_loopback
 from hri.transport.health import AliveToken
+from hri.transport.keyfiles import key_dir, load_or_create
 from hri.transport.session import Node
 from perception.recording import RigFrame
 
@@ -73,19 +77,36 @@ def setup_json_logging(level: int = logging.INFO) -> None:
 def node_transport(cfg: CellConfig, name: str) -> TransportConfig:
     """Return the zenoh configuration of one node process of the daemon.
 
-    With routers configured (``[transport].connect``) the node uses the cell's own settings;
-    otherwise it is a loopback peer of the daemon's hub (``HRI_HUB`` or the first listen
-    endpoint), listening on an OS-chosen port of its own.
+    With routers configured (``[transport].connect``) the node is their client with its own
+    credentials (derived from its key: `hri.transport.session.node_config`), never the cell's
+    shared ``[transport.auth]`` user. Otherwise it joins the daemon's hub (``HRI_HUB`` or the
+    first loopback listen endpoint): as a loopback peer listening on an OS-chosen port of its
+    own, or, when the daemon is the cell's router (``mode = "router"``), as its client.
     """
     t = cfg.transport
     if t.connect:
-        return t
-    hub = os.environ.get(HUB_ENV) or (t.listen[0] if t.listen else "")
+        return replace(t, mode="client" if t.mode == "router" else t.mode, credentials=None,
+                       dictionary_file=None, access=None)
+    local = [e for e in t.listen if is_loopback(e)]
+    hub = os.environ.get(HUB_ENV) or (local[0] if local else "")
+    if not hub:
+        raise ConfigError(f"node {name!r} cannot find the hub: [transport].listen has no "
+                          "loopback endpoint; accepted: one such as 'tcp/127.0.0.1:7447' for "
+                          f"this host's nodes, or set {HUB_ENV}")
     check_endpoint(hub)
     if hub.endswith(":0"):
         raise ConfigError(f"node {name!r} cannot find the hub: [transport].listen is {hub!r} "
                           f"(port 0); give a fixed port or set {HUB_ENV}")
+    if t.mode == "router":
+        return TransportConfig(cell=t.cell, mode="client", listen=(), connect=(hub,),
+                               tls=t.tls, lease_s=t.lease_s,
+                               max_message_bytes=t.max_message_bytes, key_dir=t.key_dir)
     return replace(t, listen=("tcp/127.0.0.1:0",), connect=(hub,))
+
+
+def cell_keys(cfg: CellConfig) -> CellKeys:
+    """Read the cell's keys from its key folder (all made at the cell's first start)."""
+    return load_or_create(cfg.transport.cell, key_dir(cfg.transport))
 
 
 def play_origin() -> float | None:
@@ -196,12 +217,14 @@ def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
              origin: float | None = None, transport: TransportConfig | None = None,
              on_ready: Callable[[], None] | None = None,
              recorder: Callable[[Scene], RunSink] | None = None,
-             on_built: Callable[[BuiltNode], None] | None = None) -> int:
+             on_built: Callable[[BuiltNode], None] | None = None,
+             keys: CellKeys | None = None) -> int:
     """Run one node until ``stop`` is set; returns an exit status (0: clean stop).
 
     Exit status 1: its clock left the cell's (`cellclock.ClockCheck`). origin: the cell's time
     zero [s, monotonic] (default: ``HRI_PLAY_ORIGIN``, else joined from the daemon's clock);
-    on_built: called with the node once it is built (benchmarks attach their probes there).
+    on_built: called with the node once it is built (benchmarks attach their probes there);
+    keys: the cell's keys (default: its key folder, `cell_keys`).
     """
     if name not in NODE_NAMES:
         raise ConfigError(f"unknown node {name!r}; accepted: {choices(NODE_NAMES)}")
@@ -215,7 +238,8 @@ def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
     T = cfg.controller.period_s
     params = safety_params(cfg.safety, T)
     tcfg = transport if transport is not None else node_transport(cfg, name)
-    with Node(tcfg, name) as node, AliveToken(node):
+    keys = keys if keys is not None else cell_keys(cfg)
+    with Node(tcfg, name, keys=keys) as node, AliveToken(node):
         with contextlib.suppress(Exception):
             node.wait_for_peers(1, 10.0)
         origin = origin if origin is not None else play_origin()
@@ -416,5 +440,5 @@ def _run_ros2(cfg: CellConfig, scene: Scene, node: Node, clock: PlayClock,
 
 
 __all__ = ["ARM_PHASE", "HISTORY", "BuiltNode", "JsonLines", "PaceStats", "PlayClock",
-           "node_transport", "paced_recording", "run_node", "run_periodic",
+           "cell_keys", "node_transport", "paced_recording", "run_node", "run_periodic",
            "setup_json_logging"]

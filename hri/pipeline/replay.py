@@ -38,6 +38,7 @@ from hri.pipeline.nodes.source import RecordingSource, SourceItem
 from hri.pipeline.scene import ReferencePerson, place_robot, reference_person, truth_capsules
 from hri.pipeline.summary import Summary, percentiles_ms, quantiles, stage_stats_ms
 from hri.pipeline.timeline import PlayTimeline
+from hri.transport.auth import CellKeys
 from hri.transport.config import free_port, loopback_hub, loopback_peer
 from hri.transport.health import AliveToken
 from hri.transport.session import Node
@@ -75,28 +76,34 @@ class RunSink(Protocol):
 
 @dataclass
 class Cell:
-    """The zenoh side of an in-process run: one hub plus one session and token per node."""
+    """The zenoh side of an in-process run: one hub plus one session and token per node.
+
+    Every frame is signed and checked as in the daemon, with keys made in memory for the run.
+    """
 
     nodes: dict[str, Node]
     tokens: list[AliveToken]
     hub: Node
+    keys: CellKeys
+    port: int
 
     @staticmethod
     @contextlib.contextmanager
-    def loopback(cell: str, names: tuple[str, ...] = NODE_ORDER,
-                 timeout_s: float = 5.0) -> Iterator[Cell]:
+    def loopback(cell: str, names: tuple[str, ...] = NODE_ORDER, timeout_s: float = 5.0,
+                 keys: CellKeys | None = None) -> Iterator[Cell]:
         """Open a hub on a free loopback port and one peer per node name."""
+        keys = keys if keys is not None else CellKeys.generate(cell)
         port = free_port()
-        hub = Node(loopback_hub(port, cell), "hub")
+        hub = Node(loopback_hub(port, cell), "supervisor", keys=keys)
         nodes: dict[str, Node] = {}
         tokens: list[AliveToken] = []
         try:
             for n in names:
-                nodes[n] = Node(loopback_peer(port, cell), n)
+                nodes[n] = Node(loopback_peer(port, cell), n, keys=keys)
                 tokens.append(AliveToken(nodes[n]))
             for node in nodes.values():
                 node.wait_for_peers(1, timeout_s)
-            yield Cell(nodes, tokens, hub)
+            yield Cell(nodes, tokens, hub, keys, port)
         finally:
             for t in tokens:
                 with contextlib.suppress(Exception):
@@ -179,7 +186,7 @@ def run_replay(cfg: CellConfig, *, max_frames: int | None = None, realtime: bool
         safety = SafetyNode(cfg.safety, params, robot, n["safety"])
         controller = ControllerNode(robot, cfg.safety, params, n["controller"],
                                     release_delay_s=cfg.replay.latency_s,
-                                    task_waypoints=task.waypoints)
+                                    task_waypoints=task.waypoints, liveness_timeout_s=None)
         # The per-region oracle judges against a perfectly informed controller of this cell:
         # T_r = decision hold + control period (no perception latency, no sensing margin).
         oracle = Oracle(replace(params, sensing_z_d=0.0), T_r=2 * T)

@@ -26,15 +26,16 @@ import threading
 import time
 from collections import deque
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import IO
 
-from hri.core.errors import HriError
+from hri.core.errors import ConfigError, HriError
 from hri.pipeline.cellclock import CLOCK_NODE, ClockAnnouncer
 from hri.pipeline.config import CellConfig, NodeName
 from hri.pipeline.live import HUB_ENV, ORIGIN_ENV
-from hri.transport.config import TransportConfig
+from hri.transport.config import AccessPolicy, NodeRole, TransportConfig, is_loopback
+from hri.transport.keyfiles import key_dir, load_or_create, write_dictionary
 from hri.transport.session import Node
 
 log = logging.getLogger("hri.pipeline.supervisor")
@@ -157,10 +158,34 @@ class Supervisor:
         return time.monotonic() - self.origin
 
     def open_hub(self, transport: TransportConfig) -> None:
-        """Join the cell as its loopback hub (or through its routers) and publish its clock."""
-        self._hub = Node(transport, CLOCK_NODE)
-        if not transport.connect:
-            self.env[HUB_ENV] = transport.listen[0]
+        """Make the cell's keys (first start), join the cell as its hub, publish its clock.
+
+        Without routers the hub listens on loopback for this host's nodes; in mode ``router``
+        it is the cell's router: its users are the nodes, each with the credentials of its own
+        key (the dictionary is written next to the keys), and its access rules give each role
+        its own topics (`AccessPolicy`), unless ``[transport]`` names both. With routers
+        (``connect``) it joins them as their client, with its own credentials.
+        """
+        directory = key_dir(transport)
+        keys = load_or_create(transport.cell, directory)
+        if transport.connect:
+            self._hub = Node(replace(transport, mode="client" if transport.mode == "router"
+                                     else transport.mode, credentials=None,
+                                     dictionary_file=None, access=None), CLOCK_NODE, keys=keys)
+        else:
+            local = [e for e in transport.listen if is_loopback(e)]
+            if not local:
+                raise ConfigError(f"[transport].listen is {list(transport.listen)}: the "
+                                  "daemon's nodes need a loopback endpoint of the hub; "
+                                  "accepted: add one such as 'tcp/127.0.0.1:7447'")
+            if transport.mode == "router":
+                transport = replace(
+                    transport,
+                    dictionary_file=(transport.dictionary_file
+                                     or write_dictionary(keys, directory)),
+                    access=transport.access or AccessPolicy({r: (r.value,) for r in NodeRole}))
+            self._hub = Node(transport, CLOCK_NODE, keys=keys)
+            self.env[HUB_ENV] = local[0]
         self._announcer = ClockAnnouncer(self._hub, self.cell_time)
 
     def start(self) -> None:

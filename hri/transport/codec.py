@@ -7,6 +7,9 @@ Layout of a frame (all integers little-endian)::
     payload            fields of the message type; arrays as
                        dtype code u8 | ndim u8 | ndim × u32 shape | raw little-endian values
 
+On the wire each frame is followed by its sender's authentication trailer
+(`hri.transport.auth`), checked before this module sees the frame.
+
 The CRC covers the first 36 header bytes and the payload. ``source`` identifies the publisher
 instance (a restarted node gets a new one), so ``SequenceFilter`` can keep per-publisher order.
 Decoding checks everything (size limit, magic, version, type, CRC, dtypes, shapes, finiteness via
@@ -473,8 +476,10 @@ class Envelope:
 def decode_envelope(data: bytes | bytearray | memoryview, *,
                     max_bytes: int = DEFAULT_MAX_BYTES) -> Envelope:
     """Parse and validate one frame; raises ``MessageError`` (with ``reason``) when malformed."""
-    if not isinstance(data, bytes):
-        data = bytes(data)  # decoded arrays are views of the frame: it must be immutable
+    # Decoded arrays are views of the frame: it must be immutable (bytes, or a view of bytes).
+    if not isinstance(data, bytes) and not (isinstance(data, memoryview)
+                                            and isinstance(data.obj, bytes)):
+        data = bytes(data)
     buf = memoryview(data)
     size = len(buf)
     if size > max_bytes:

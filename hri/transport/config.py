@@ -7,9 +7,15 @@ other; without it their messages are not forwarded.
 
 A cell spread over several hosts runs a router (a Python session in mode ``router``; no
 ``zenohd`` is needed) that listens on TLS, checks user/password credentials against a dictionary
-file and enforces access rules derived from ``TOPIC_PUBLISHERS``: only the perception stack may
-publish skeletons and safety data, only the controller may command the arm. Nodes are then
-clients of the router, so every message passes the rules.
+file and enforces access rules derived from ``TOPIC_SENDER``: each topic may be published only by
+its one role (hitboxes and the safety map by the safety node, commands by the controller, a
+node's heartbeat and liveliness token by that node). Nodes are then clients of the router, so
+every message passes the rules; each node has its own credentials (`hri.transport.auth`).
+These rules sit on top of the frames' MACs, which every receiver checks whatever the topology.
+
+Off loopback every link must be encrypted and authenticated: an endpoint on another address
+needs ``tls/`` (or ``quic/``) and either user/password authentication (a router's dictionary, a
+client's per-node credentials) or mutual TLS; a plain ``tcp/0.0.0.0`` is refused.
 
 Pure: building the configuration reads no files and no environment; only ``to_zenoh`` imports
 zenoh.
@@ -18,6 +24,7 @@ zenoh.
 from __future__ import annotations
 
 import enum
+import ipaddress
 import json
 import math
 import re
@@ -43,7 +50,11 @@ LOOPBACK_HOST = "127.0.0.1"
 
 
 class NodeRole(enum.Enum):
-    """What a node does in the cell; access rules are written per role."""
+    """What a node does in the cell; keys, access rules and the MACs are per role.
+
+    A node's name is its role (``hri/<cell>/heartbeat/safety`` is the safety node's), so a
+    receiver knows which one key may sign each key expression.
+    """
 
     SOURCE = "source"
     PERCEPTION = "perception"
@@ -56,15 +67,37 @@ class NodeRole(enum.Enum):
     """The ROS 2 bridge: publishes into the cell only the arm state of a ROS arm driver."""
 
 
-TOPIC_PUBLISHERS: dict[Topic, tuple[NodeRole, ...]] = {
-    Topic.SKELETONS: (NodeRole.PERCEPTION,),
-    Topic.HITBOXES: (NodeRole.PERCEPTION, NodeRole.SAFETY),
-    Topic.SAFETY_MAP: (NodeRole.PERCEPTION, NodeRole.SAFETY),
-    Topic.SPEED_LIMITS: (NodeRole.CONTROLLER,),
-    Topic.COMMAND: (NodeRole.CONTROLLER,),
-    Topic.ARM_STATE: (NodeRole.SIMULATION, NodeRole.ROS2),
+TOPIC_SENDER: dict[Topic, NodeRole] = {
+    Topic.SKELETONS: NodeRole.PERCEPTION,
+    Topic.HITBOXES: NodeRole.SAFETY,
+    Topic.SAFETY_MAP: NodeRole.SAFETY,
+    Topic.SPEED_LIMITS: NodeRole.CONTROLLER,
+    Topic.COMMAND: NodeRole.CONTROLLER,
+    Topic.ARM_STATE: NodeRole.SIMULATION,
 }
-"""Who may publish each data topic (heartbeats and liveliness: every authenticated node)."""
+"""The one role that may publish each data topic; per-node topics (heartbeat, liveliness)
+belong to the node they are named after (`node_role`). A cell whose arm state comes from ROS
+names the bridge instead (``TransportConfig.arm_state_sender``, from ``[ros2].arm_state``)."""
+ARM_STATE_SENDERS = (NodeRole.SIMULATION, NodeRole.ROS2)
+
+
+def topic_senders(arm_state: NodeRole = NodeRole.SIMULATION) -> dict[Topic, NodeRole]:
+    """Return `TOPIC_SENDER` for a cell whose arm state comes from ``arm_state``."""
+    if arm_state not in ARM_STATE_SENDERS:
+        raise ConfigError(f"arm_state_sender is {arm_state.value!r}; accepted: "
+                          f"{choices(r.value for r in ARM_STATE_SENDERS)}")
+    return {**TOPIC_SENDER, Topic.ARM_STATE: arm_state}
+
+
+def node_role(name: str) -> NodeRole:
+    """Return the role of the node called ``name`` (a node's name is its role)."""
+    try:
+        return NodeRole(name)
+    except ValueError:
+        raise ConfigError(
+            f"node name {name!r} is not a role of the cell; accepted: "
+            f"{choices(r.value for r in NodeRole)} (a node signs as its role, and receivers "
+            "accept each topic from one role only)") from None
 
 
 def check_endpoint(endpoint: str) -> str:
@@ -80,6 +113,22 @@ def check_endpoint(endpoint: str) -> str:
 def endpoint_protocol(endpoint: str) -> str:
     """Return the protocol part of an endpoint (``tls/host:7447`` → ``tls``)."""
     return endpoint.split("/", 1)[0]
+
+
+ENCRYPTED = ("tls", "quic")
+"""Protocols accepted off loopback."""
+
+
+def is_loopback(endpoint: str) -> bool:
+    """Whether an endpoint stays on this host (127.0.0.0/8, ::1 or ``localhost``)."""
+    m = _ENDPOINT.match(endpoint)
+    host = m["host"].strip("[]") if m is not None else ""
+    if host == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        return False  # a host name: another host as far as we know
 
 
 def free_port(host: str = LOOPBACK_HOST) -> int:
@@ -146,8 +195,12 @@ class AccessPolicy:
         """Every user named in any role, sorted, without repeats."""
         return tuple(sorted({u for names in self.users.values() for u in names}))
 
-    def rules(self, cell: str) -> dict[str, Any]:
-        """Build the zenoh ``access_control`` section: deny by default, allow per role."""
+    def rules(self, cell: str, senders: Mapping[Topic, NodeRole] = TOPIC_SENDER
+              ) -> dict[str, Any]:
+        """Build the zenoh ``access_control`` section: deny by default, allow per role.
+
+        senders: the one role that may publish each data topic (`topic_senders`).
+        """
         everyone = self.all_users()
         if not everyone:
             raise ConfigError("access: no user is named in any role; nobody could talk")
@@ -157,29 +210,39 @@ class AccessPolicy:
              "messages": ["declare_subscriber"], "key_exprs": [prefix]},
             {"id": "deliver", "permission": "allow", "flows": ["egress"],
              "messages": ["put", "delete"], "key_exprs": [prefix]},
-            {"id": "liveliness", "permission": "allow", "flows": ["ingress", "egress"],
-             "messages": ["liveliness_token", "declare_liveliness_subscriber",
-                          "liveliness_query", "reply"],
+            {"id": "watch", "permission": "allow", "flows": ["ingress", "egress"],
+             "messages": ["declare_liveliness_subscriber", "liveliness_query", "reply"],
              "key_exprs": [key_expr(cell, Topic.HEALTH, "*")]},
-            {"id": "heartbeat", "permission": "allow", "flows": ["ingress"],
-             "messages": ["put"], "key_exprs": [key_expr(cell, Topic.HEARTBEAT, "*")]},
+            {"id": "see_tokens", "permission": "allow", "flows": ["egress"],
+             "messages": ["liveliness_token"], "key_exprs": [key_expr(cell, Topic.HEALTH, "*")]},
         ]
         subjects: list[dict[str, Any]] = [{"id": "everyone", "usernames": list(everyone)}]
         policies: list[dict[str, Any]] = [
-            {"id": "everyone", "rules": ["subscribe", "deliver", "liveliness", "heartbeat"],
+            {"id": "everyone", "rules": ["subscribe", "deliver", "watch", "see_tokens"],
              "subjects": ["everyone"]},
         ]
         for role in NodeRole:
             names = self.users.get(role, ())
-            if names:
-                subjects.append({"id": f"role_{role.value}", "usernames": list(names)})
-        for topic, roles in TOPIC_PUBLISHERS.items():
+            if not names:
+                continue
+            subjects.append({"id": f"role_{role.value}", "usernames": list(names)})
+            # A node's own heartbeat and liveliness token, nobody else's.
+            own = [f"heartbeat_{role.value}", f"token_{role.value}"]
+            rules.append({"id": own[0], "permission": "allow", "flows": ["ingress"],
+                          "messages": ["put"],
+                          "key_exprs": [key_expr(cell, Topic.HEARTBEAT, role.value)]})
+            rules.append({"id": own[1], "permission": "allow", "flows": ["ingress"],
+                          "messages": ["liveliness_token"],
+                          "key_exprs": [key_expr(cell, Topic.HEALTH, role.value)]})
+            policies.append({"id": f"own_{role.value}", "rules": own,
+                             "subjects": [f"role_{role.value}"]})
+        for topic, role in senders.items():
             rule_id = f"publish_{topic.name.lower()}"
             rules.append({"id": rule_id, "permission": "allow", "flows": ["ingress"],
                           "messages": ["put", "delete"], "key_exprs": [key_expr(cell, topic)]})
-            granted = [f"role_{r.value}" for r in roles if self.users.get(r)]
-            if granted:
-                policies.append({"id": rule_id, "rules": [rule_id], "subjects": granted})
+            if self.users.get(role):
+                policies.append({"id": rule_id, "rules": [rule_id],
+                                 "subjects": [f"role_{role.value}"]})
         return {"enabled": True, "default_permission": "deny", "rules": rules,
                 "subjects": subjects, "policies": policies}
 
@@ -192,6 +255,8 @@ class TransportConfig:
     dictionary_file: user/password list (``user:password`` lines) a router checks against.
     lease_s: link lease [s]; a peer that stops answering (hung, cable cut) is declared gone after
     it. A killed process is noticed at once (its TCP connection closes).
+    key_dir: the folder of the cell's per-role keys (`hri.transport.keyfiles`; None: the
+    default under ``$XDG_STATE_HOME``), outside any repository.
     """
 
     cell: str = "default"
@@ -207,6 +272,9 @@ class TransportConfig:
     lease_s: float | None = None
     max_message_bytes: int = DEFAULT_MAX_BYTES
     """Largest message zenoh reassembles [bytes]; bigger ones are dropped before any decoding."""
+    key_dir: Path | None = None
+    arm_state_sender: NodeRole = NodeRole.SIMULATION
+    """The one role whose arm state the cell's nodes accept (`ARM_STATE_SENDERS`)."""
 
     def __post_init__(self) -> None:
         check_name("cell", self.cell)
@@ -230,11 +298,43 @@ class TransportConfig:
                               f"'router' (got {self.mode!r}) and make the nodes its clients")
         if self.access is not None and self.dictionary_file is None:
             raise ConfigError("access rules need authenticated users: give dictionary_file")
+        self._check_exposure()
+        topic_senders(self.arm_state_sender)  # refuses a role that may not send it
         if self.lease_s is not None and not (math.isfinite(self.lease_s) and self.lease_s > 0):
             raise ConfigError(f"lease_s is {self.lease_s}; it must be > 0 seconds")
         if not 1024 <= self.max_message_bytes <= 2**32 - 1:
             raise ConfigError(f"max_message_bytes is {self.max_message_bytes}; accepted range "
                               f"is [1024, {2**32 - 1}]")
+
+    def senders(self) -> dict[Topic, NodeRole]:
+        """Return the one role that may publish each data topic here (`topic_senders`)."""
+        return topic_senders(self.arm_state_sender)
+
+    def _check_exposure(self) -> None:
+        """Refuse any endpoint off loopback that is not encrypted and authenticated."""
+        mutual = self.tls is not None and self.tls.mutual
+        for key, endpoints in (("listen", self.listen), ("connect", self.connect)):
+            for e in endpoints:
+                if is_loopback(e):
+                    continue
+                accepted = ("accepted: tcp/127.0.0.1:PORT (this host only), or "
+                            f"{' or '.join(f'{p}/HOST:PORT' for p in ENCRYPTED)} with a "
+                            "[transport.tls] section and authentication")
+                if endpoint_protocol(e) not in ENCRYPTED:
+                    raise ConfigError(
+                        f"[transport].{key} has {e!r}, off loopback and unencrypted: anyone on "
+                        f"the network could join the cell; {accepted}")
+                # Authentication: a router checks users against its dictionary, a client (or
+                # a router joining others) presents its node's credentials; peers have neither.
+                authenticated = mutual or (self.mode == "router" if key == "listen"
+                                           else self.mode in ("client", "router"))
+                if not authenticated:
+                    raise ConfigError(
+                        f"[transport].{key} has {e!r}, off loopback, but a {self.mode!r} does "
+                        f"not authenticate its {'clients' if key == 'listen' else 'links'}; "
+                        "accepted: mode = 'router' to listen (users checked against its "
+                        "dictionary), mode = 'client' to connect (per-node credentials), or "
+                        "[transport.tls].mutual = true")
 
     def to_dict(self) -> dict[str, Any]:
         """Return the zenoh configuration as a JSON-ready dictionary (zenoh 1.x key names)."""
@@ -271,7 +371,7 @@ class TransportConfig:
         transport["link"] = link
         out["transport"] = transport
         if self.access is not None:
-            out["access_control"] = self.access.rules(self.cell)
+            out["access_control"] = self.access.rules(self.cell, self.senders())
         return out
 
     def json5(self) -> str:
@@ -305,7 +405,7 @@ def loopback_peer(port: int, cell: str = "default") -> TransportConfig:
 # --- from a TOML table ------------------------------------------------------------------------
 
 _TOP_KEYS = {"cell", "mode", "listen", "connect", "multicast_scouting", "gossip", "auth", "tls",
-             "access", "lease_s", "max_message_bytes"}
+             "access", "lease_s", "max_message_bytes", "key_dir"}
 
 
 def _strings(table: Mapping[str, Any], key: str, where: str) -> tuple[str, ...]:
@@ -360,6 +460,8 @@ def from_table(table: Mapping[str, Any], *, base_dir: Path = Path("."),
         if not isinstance(value, int) or isinstance(value, bool):
             raise ConfigError(f"{where}.max_message_bytes must be an integer number of bytes")
         kwargs["max_message_bytes"] = value
+    if "key_dir" in table:
+        kwargs["key_dir"] = _path(table["key_dir"], f"{where}.key_dir", base_dir)
     auth = table.get("auth")
     if auth is not None:
         if not isinstance(auth, Mapping):

@@ -1,47 +1,101 @@
-"""Node health through zenoh liveliness: each node holds a token, watchers see tokens vanish.
+"""Node health: signed heartbeats are evidence of life; a lost link or token, of death.
 
-A token lives as long as its session: when a node process dies its TCP link closes and every
-watcher gets a DELETE at once (measured by ``hri bench transport``); a node that hangs without
-closing its link is noticed after the link lease (``TransportConfig.lease_s``). Liveliness tells
-that a node is *there*; whether its data is fresh is the controller's watchdog's business.
+Each node holds an ``AliveToken``: a zenoh liveliness token under ``hri/<cell>/health/<node>``
+plus a signed `Heartbeat` every ``HEARTBEAT_PERIOD_S`` (and a signed ``STOPPING`` one when it
+closes). A token carries no MAC and zenoh merges tokens of one key from several sessions, so a
+forged token would both fake life and hide the real token's end. A ``HealthWatcher``
+therefore counts a node alive only from its signed heartbeats, and counts it gone as soon as
+
+- the zenoh link to the session that signed them closes (a killed process: at once),
+- its liveliness token vanishes (a client of a router, where access rules keep the token the
+  node's own),
+- it says ``STOPPING``, or
+- no heartbeat came for ``timeout_s`` (a hung node; None: never, for lock-step replay).
+
+A signed heartbeat revives a node only from another publisher instance, or ``REVIVE_SEQ``
+numbers after the last one seen before it went (frames in flight when a link closed do not
+bring a dead node back). In peer mode a heartbeat counts only when it came from a session
+linked to ours: a signed frame replayed by another process is not life.
 """
 
 from __future__ import annotations
 
+import contextlib
+import math
 import threading
 import time
 from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass
 from types import TracebackType
-from typing import Any
+from typing import Any, Literal
 
 import zenoh
 
+from hri.core.messages import Heartbeat, NodeState
+from hri.transport.auth import Sender, session_id
 from hri.transport.keys import Topic, key_expr, node_of_key
-from hri.transport.session import Node, undeclare
+from hri.transport.session import Node, TypedPublisher, TypedSubscriber, undeclare
 
-__all__ = ["AliveToken", "HealthEvent", "HealthWatcher"]
+__all__ = ["HEARTBEAT_PERIOD_S", "HEARTBEAT_TIMEOUT_S", "AliveToken", "HealthEvent",
+           "HealthWatcher"]
+
+HEARTBEAT_PERIOD_S = 0.05
+"""A node signs a heartbeat this often [s]."""
+HEARTBEAT_TIMEOUT_S = 0.5
+"""A node with no heartbeat for this long [s] is gone (a hung process; a killed one is seen at
+once by its link). Ten periods: a loaded machine delays a heartbeat thread, not by 0.5 s."""
+REVIVE_SEQ = 3
+
+Cause = Literal["heartbeat", "stopping", "token_gone", "link_closed", "timeout"]
 
 
 @dataclass(frozen=True)
 class HealthEvent:
-    """A node appeared (``alive``) or disappeared, seen at ``t_s`` on the watcher's clock."""
+    """A node appeared (``alive``) or went, seen at ``t_s`` on the watcher's clock, and why."""
 
     node: str
     alive: bool
     t_s: float
+    cause: Cause = "heartbeat"
 
 
 class AliveToken:
-    """A node's liveliness token under ``hri/<cell>/health/<node>`` (a context manager)."""
+    """A node's liveliness token and its signed heartbeats (a context manager)."""
 
-    def __init__(self, node: Node) -> None:
+    def __init__(self, node: Node, *, period_s: float = HEARTBEAT_PERIOD_S,
+                 clock: Callable[[], float] = time.monotonic) -> None:
         self.key = key_expr(node.cell, Topic.HEALTH, node.name)
+        self._name = node.name
+        self._clock = clock
+        self._period_s = period_s
+        self._pub: TypedPublisher[Heartbeat] = node.publisher(Topic.HEARTBEAT)
         self._token = node.session.liveliness().declare_token(self.key)
+        self._stop = threading.Event()
+        self._beat(NodeState.OK)
+        self._thread = threading.Thread(target=self._run, name=f"heartbeat-{node.name}",
+                                        daemon=True)
+        self._thread.start()
+
+    def _beat(self, state: NodeState) -> None:
+        self._pub.publish(Heartbeat(node=self._name, stamp_s=max(self._clock(), 0.0),
+                                    state=state))
+
+    def _run(self) -> None:
+        while not self._stop.wait(self._period_s):
+            try:
+                self._beat(NodeState.OK)
+            except zenoh.ZError:  # the session closed under us: the node is going
+                return
 
     def close(self) -> None:
-        """Withdraw the token: watchers see this node leave."""
+        """Say ``STOPPING`` (signed) and withdraw the token: watchers see this node leave."""
+        if self._stop.is_set():
+            return
+        self._stop.set()
+        self._thread.join()
+        with contextlib.suppress(zenoh.ZError):
+            self._beat(NodeState.STOPPING)
         undeclare(self._token)
 
     def __enter__(self) -> AliveToken:
@@ -52,52 +106,157 @@ class AliveToken:
         self.close()
 
 
-class HealthWatcher:
-    """Follows the liveliness tokens of every node of the cell.
+@dataclass
+class _Peer:
+    alive: bool = False
+    last_s: float = -math.inf
+    session: bytes = b""
+    source: int = 0
+    seq: int = -1
+    dead: tuple[bytes, int, int] | None = None
+    """(session, source, seq) of the heartbeat stream that was alive when the node went."""
 
-    Existing tokens are reported on declaration (history), so a watcher started after the
-    nodes still knows them. ``on_change`` runs on a zenoh thread and must be quick.
+
+class HealthWatcher:
+    """Follows the health of every node of the cell (see the module docstring).
+
+    ``on_change`` runs on a zenoh thread (or the timeout checker's) and must be quick.
     """
 
     def __init__(self, node: Node, *, clock: Callable[[], float] = time.monotonic,
                  on_change: Callable[[HealthEvent], None] | None = None,
-                 max_events: int = 1024) -> None:
+                 max_events: int = 1024, timeout_s: float | None = HEARTBEAT_TIMEOUT_S) -> None:
         self._clock = clock
         self._on_change = on_change
+        self._timeout_s = timeout_s
         self._cond = threading.Condition()
-        self._alive: set[str] = set()
+        self._peers: dict[str, _Peer] = {}
         self._events: deque[HealthEvent] = deque(maxlen=max_events)
-        self._sub = node.session.liveliness().declare_subscriber(
-            key_expr(node.cell, Topic.HEALTH, "*"), self._on_sample, history=True)
+        self._own = node.session_id
+        self._peer_mode = node.config.mode == "peer"
+        self._linked: set[bytes] = set()
+        self.ignored = 0
+        """Signed heartbeats not taken as life: from a session with no link to ours."""
+        self._links = node.session.info.declare_transport_events_listener(
+            self._on_transport, history=True)
+        self._beats: TypedSubscriber[Heartbeat] = TypedSubscriber(
+            node.session, key_expr(node.cell, Topic.HEARTBEAT, "*"), Topic.HEARTBEAT,
+            verifier=node.verifier, sender_callback=self._on_heartbeat, queue_size=1)
+        self._tokens = node.session.liveliness().declare_subscriber(
+            key_expr(node.cell, Topic.HEALTH, "*"), self._on_token, history=True)
+        self._closed = threading.Event()
+        self._expiry: threading.Thread | None = None
+        if timeout_s is not None:
+            self._expiry = threading.Thread(target=self._expire_loop, name="health-timeout",
+                                            daemon=True)
+            self._expiry.start()
 
-    def _on_sample(self, sample: zenoh.Sample) -> None:
-        name = node_of_key(str(sample.key_expr))
-        alive = sample.kind == zenoh.SampleKind.PUT
-        event = HealthEvent(node=name, alive=alive, t_s=self._clock())
-        with self._cond:
-            if alive:
-                self._alive.add(name)
-            else:
-                self._alive.discard(name)
-            self._events.append(event)
-            self._cond.notify_all()
+    # -- evidence ------------------------------------------------------------------------------
+    def _emit(self, name: str, alive: bool, cause: Cause) -> HealthEvent:
+        event = HealthEvent(node=name, alive=alive, t_s=self._clock(), cause=cause)
+        self._events.append(event)
+        self._cond.notify_all()
+        return event
+
+    def _go(self, name: str, cause: Cause) -> HealthEvent | None:
+        """Mark ``name`` gone (lock held); the event when it was alive."""
+        peer = self._peers.get(name)
+        if peer is None or not peer.alive:
+            return None
+        peer.alive = False
+        peer.dead = (peer.session, peer.source, peer.seq)
+        return self._emit(name, False, cause)
+
+    def _notify(self, events: list[HealthEvent | None]) -> None:
         if self._on_change is not None:
-            self._on_change(event)
+            for e in events:
+                if e is not None:
+                    self._on_change(e)
 
-    def alive(self) -> frozenset[str]:
-        """Names of the nodes whose tokens are present now."""
+    def _on_heartbeat(self, msg: Heartbeat, sender: Sender) -> None:
+        event: HealthEvent | None = None
         with self._cond:
-            return frozenset(self._alive)
+            if self._peer_mode and sender.session not in self._linked \
+                    and sender.session != self._own:
+                self.ignored += 1
+                return
+            peer = self._peers.setdefault(msg.node, _Peer())
+            stream = (sender.session, sender.source)
+            if msg.state == NodeState.STOPPING:
+                if stream == (peer.session, peer.source):  # not an older instance's farewell
+                    peer.seq = msg.seq
+                    event = self._go(msg.node, "stopping")
+            else:
+                dead = peer.dead
+                if (peer.alive or dead is None or dead[:2] != stream
+                        or msg.seq >= dead[2] + REVIVE_SEQ):
+                    peer.last_s = self._clock()
+                    peer.session, peer.source, peer.seq = sender.session, sender.source, msg.seq
+                    if not peer.alive:
+                        peer.alive = True
+                        peer.dead = None
+                        event = self._emit(msg.node, True, "heartbeat")
+        self._notify([event])
+
+    def _on_token(self, sample: zenoh.Sample) -> None:
+        if sample.kind != zenoh.SampleKind.DELETE:
+            return  # a token is no evidence of life: anyone may declare one
+        with self._cond:
+            event = self._go(node_of_key(str(sample.key_expr)), "token_gone")
+        self._notify([event])
+
+    def _on_transport(self, event: Any) -> None:
+        zid = session_id(event.transport.zid)
+        events: list[HealthEvent | None] = []
+        with self._cond:
+            if event.kind == zenoh.SampleKind.PUT:
+                self._linked.add(zid)
+                return
+            self._linked.discard(zid)
+            for name, peer in self._peers.items():
+                if peer.alive and peer.session == zid:
+                    events.append(self._go(name, "link_closed"))
+        self._notify(events)
+
+    def _expire(self) -> list[HealthEvent | None]:
+        """Mark nodes whose heartbeats stopped as gone (lock held)."""
+        if self._timeout_s is None:
+            return []
+        now = self._clock()
+        return [self._go(name, "timeout") for name, p in self._peers.items()
+                if p.alive and now - p.last_s > self._timeout_s]
+
+    def _expire_loop(self) -> None:
+        assert self._timeout_s is not None
+        while not self._closed.wait(min(self._timeout_s / 5.0, 0.05)):
+            with self._cond:
+                events = self._expire()
+            self._notify(events)
+
+    # -- queries -------------------------------------------------------------------------------
+    def alive(self) -> frozenset[str]:
+        """Names of the nodes alive now."""
+        with self._cond:
+            events = self._expire()
+            names = frozenset(n for n, p in self._peers.items() if p.alive)
+        self._notify(events)
+        return names
 
     def is_alive(self, name: str) -> bool:
-        """Whether ``name``'s token is present now."""
-        with self._cond:
-            return name in self._alive
+        """Whether ``name`` is alive now."""
+        return name in self.alive()
 
     def wait_until(self, name: str, alive: bool, timeout_s: float) -> bool:
         """Wait until ``name`` is (or is no longer) alive; False when ``timeout_s`` passes."""
-        with self._cond:
-            return self._cond.wait_for(lambda: (name in self._alive) == alive, timeout_s)
+        deadline = time.monotonic() + timeout_s
+        while True:
+            if (name in self.alive()) == alive:
+                return True
+            remaining = deadline - time.monotonic()
+            if remaining <= 0:
+                return False
+            with self._cond:
+                self._cond.wait(min(remaining, 0.05))
 
     def next_event(self, timeout_s: float) -> HealthEvent | None:
         """Oldest unread event, waiting up to ``timeout_s``; None when none came."""
@@ -108,8 +267,12 @@ class HealthWatcher:
 
     def close(self) -> None:
         """Stop watching."""
-        sub: Any = self._sub
-        undeclare(sub)
+        self._closed.set()
+        if self._expiry is not None:
+            self._expiry.join()
+        self._beats.close()
+        for entity in (self._tokens, self._links):
+            undeclare(entity)
 
     def __enter__(self) -> HealthWatcher:
         return self

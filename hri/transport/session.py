@@ -1,10 +1,11 @@
 """Typed publish/subscribe over zenoh: nodes publish messages and receive only valid, fresh ones.
 
-A ``Node`` owns one zenoh session. Its publishers stamp every frame with the publisher's random
-``source`` id and a sequence number; its subscribers decode, check the message type against the
-topic and the order per publisher, then hand the message over (callback or bounded queue).
-Every refused frame is counted per reason and logged; nothing a peer sends can raise inside the
-zenoh callback thread.
+A ``Node`` owns one zenoh session and signs as its role (its name) with the cell's keys. Its
+publishers stamp every frame with the publisher's random ``source`` id and a sequence number and
+seal it (`hri.transport.auth`); its subscribers check the seal first — the one role that may
+send on the key, the MAC — then decode, check the message type against the topic and the order
+per publisher, and hand the message over (callback or bounded queue). Every refused frame is
+counted per reason and logged; nothing a peer sends can raise inside the zenoh callback thread.
 
 ``zenoh.open`` succeeds even when no peer is reachable, so connectivity is checked explicitly:
 ``Node.wait_for_peers`` and ``TypedPublisher.wait_matched`` wait with a deadline.
@@ -14,10 +15,11 @@ from __future__ import annotations
 
 import collections
 import contextlib
+import dataclasses
 import logging
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from types import TracebackType
 from typing import Any, Generic, Literal, TypeVar, overload
@@ -39,9 +41,32 @@ from hri.core.messages import (
     SpeedCommand,
     SpeedLimits,
 )
+from hri.transport.auth import (
+    TRAILER_SIZE,
+    CellKeys,
+    KeySealer,
+    Sender,
+    Signer,
+    Verifier,
+    sender_role,
+    session_id,
+)
 from hri.transport.codec import DEFAULT_MAX_BYTES, SequenceFilter, decode_envelope, encode
-from hri.transport.config import TransportConfig
-from hri.transport.keys import PER_NODE_TOPICS, TOPIC_TYPES, Topic, check_name, key_expr
+from hri.transport.config import (
+    TOPIC_SENDER,
+    NodeRole,
+    TransportConfig,
+    is_loopback,
+    node_role,
+)
+from hri.transport.keys import (
+    PER_NODE_TOPICS,
+    TOPIC_TYPES,
+    Topic,
+    check_name,
+    key_expr,
+    node_of_key,
+)
 
 log = logging.getLogger("hri.transport")
 
@@ -94,12 +119,14 @@ class ReceiveStats:
 
 
 class TypedPublisher(Generic[M]):
-    """Publishes messages of one topic's type; assigns ``seq`` itself (0, 1, 2, …)."""
+    """Publishes messages of one topic's type, sealed; assigns ``seq`` itself (0, 1, 2, …)."""
 
-    def __init__(self, session: zenoh.Session, key: str, topic: Topic, source: int) -> None:
+    def __init__(self, session: zenoh.Session, key: str, topic: Topic, source: int,
+                 sealer: KeySealer) -> None:
         self.key = key
         self.topic = topic
         self.source = source
+        self._sealer = sealer
         self._type = TOPIC_TYPES[topic]
         self._seq = 0
         self._matched = threading.Event()
@@ -127,7 +154,7 @@ class TypedPublisher(Generic[M]):
             raise MessageError(f"topic {self.topic.name} carries {self._type.__name__}, got "
                                f"{type(msg).__name__}", "unexpected_type")
         seq = self._seq
-        self._pub.put(encode(msg, source=self.source, seq=seq))
+        self._pub.put(self._sealer.seal(encode(msg, source=self.source, seq=seq)))
         self._seq += 1
         return seq
 
@@ -145,19 +172,28 @@ class TypedSubscriber(Generic[M]):
     """Receives one topic; keeps accepted messages in a bounded queue or passes them to a callback.
 
     The callback, when given, runs on a zenoh thread and must be quick; an exception it raises is
-    logged and counted, never propagated into zenoh.
+    logged and counted, never propagated into zenoh. ``sender_callback`` is the same with the
+    `Sender` of each message (liveness judges the signing session).
     """
 
-    def __init__(self, session: zenoh.Session, key: str, topic: Topic, *,
-                 callback: Callable[[M], None] | None = None, queue_size: int = 16,
-                 max_bytes: int = DEFAULT_MAX_BYTES,
+    def __init__(self, session: zenoh.Session, key: str, topic: Topic, *, verifier: Verifier,
+                 senders: Mapping[Topic, NodeRole] = TOPIC_SENDER,
+                 callback: Callable[[M], None] | None = None,
+                 sender_callback: Callable[[M, Sender], None] | None = None,
+                 queue_size: int = 16, max_bytes: int = DEFAULT_MAX_BYTES,
                  clock: Callable[[], float] = time.monotonic) -> None:
         if queue_size < 1:
             raise ConfigError(f"queue_size is {queue_size}; it must be >= 1")
+        if callback is not None and sender_callback is not None:
+            raise ConfigError("give callback or sender_callback, not both")
         self.key = key
         self.topic = topic
         self._type = TOPIC_TYPES[topic]
+        self._verifier = verifier
+        self._senders = dict(senders)
         self._callback = callback
+        self._sender_callback = sender_callback
+        self._queued = callback is None and sender_callback is None
         self._max_bytes = max_bytes
         self._clock = clock
         self._lock = threading.Lock()
@@ -186,8 +222,15 @@ class TypedSubscriber(Generic[M]):
         key = str(sample.key_expr)
         with self._lock:
             self._received += 1
+        data = sample.payload.to_bytes()
+        if len(data) > self._max_bytes + TRAILER_SIZE:  # before hashing it
+            self._reject("oversized", f"frame of {len(data)} bytes exceeds the limit of "
+                         f"{self._max_bytes} bytes", key)
+            return
         try:
-            env = decode_envelope(sample.payload.to_bytes(), max_bytes=self._max_bytes)
+            frame, sender = self._verifier.open(data, key,
+                                                sender_role(self.topic, key, self._senders))
+            env = decode_envelope(frame, max_bytes=self._max_bytes)
         except MessageError as exc:
             self._reject(exc.reason, str(exc), key)
             return
@@ -195,6 +238,9 @@ class TypedSubscriber(Generic[M]):
         if type(msg) is not self._type:
             self._reject("unexpected_type", f"topic {self.topic.name} carries "
                          f"{self._type.__name__}, got {type(msg).__name__}", key)
+            return
+        if isinstance(msg, Heartbeat) and msg.node != node_of_key(key):
+            self._reject("wrong_sender", f"heartbeat of node {msg.node!r} on {key}", key)
             return
         with self._lock:
             verdict = self._filters.setdefault(key, SequenceFilter()).check(env.source, msg.seq)
@@ -204,15 +250,18 @@ class TypedSubscriber(Generic[M]):
         typed: M = msg  # type: ignore[assignment]  # checked against the topic's type above
         with self._lock:
             self._accepted += 1
-            if self._callback is None:
+            if self._queued:
                 if len(self._queue) == self._queue.maxlen:
                     self._overflowed += 1
                 self._queue.append((self._clock(), typed))
                 self._handled += 1
                 self._ready.notify_all()
-        if self._callback is not None:
+        if not self._queued:
             try:
-                self._callback(typed)
+                if self._sender_callback is not None:
+                    self._sender_callback(typed, dataclasses.replace(sender, source=env.source))
+                elif self._callback is not None:
+                    self._callback(typed)
             except Exception:  # a consumer bug must not kill zenoh's thread; it is reported
                 self._callback_errors += 1
                 log.exception("subscriber callback for %s failed", key)
@@ -281,16 +330,42 @@ class TypedSubscriber(Generic[M]):
         undeclare(self._sub)
 
 
+def node_config(config: TransportConfig, keys: CellKeys, name: str) -> TransportConfig:
+    """``config`` as node ``name`` opens it: a client or router presents its own credentials.
+
+    A router listening off loopback must check its users (a dictionary, or mutual TLS).
+    """
+    role = node_role(name)
+    if config.mode != "peer" and config.credentials is None and config.connect:
+        config = dataclasses.replace(config, credentials=keys.zenoh_credentials(role))
+    exposed = [e for e in config.listen if not is_loopback(e)]
+    mutual = config.tls is not None and config.tls.mutual
+    if exposed and config.dictionary_file is None and not mutual:
+        raise ConfigError(
+            f"[transport].listen has {exposed[0]!r}, off loopback, but no users to check: "
+            "accepted: the dictionary `hri run` writes from the cell's keys, "
+            "[transport.auth].dictionary_file, or [transport.tls].mutual = true")
+    return config
+
+
 class Node:
     """One process's (or thread's) membership of the cell: a zenoh session plus its endpoints.
 
-    Use as a context manager; ``close`` undeclares everything and closes the session.
+    ``name`` is the node's role (`NodeRole`): it signs with that role's key from ``keys`` and
+    may publish only that role's topics. Use as a context manager; ``close`` undeclares
+    everything and closes the session.
     """
 
-    def __init__(self, config: TransportConfig, name: str, *,
+    def __init__(self, config: TransportConfig, name: str, *, keys: CellKeys,
                  rng: np.random.Generator | None = None) -> None:
-        self.config = config
         self.name = check_name("node", name)
+        self.role = node_role(name)
+        if keys.cell != config.cell:
+            raise ConfigError(f"node {name!r} joins cell {config.cell!r} with the keys of cell "
+                              f"{keys.cell!r}")
+        keys.key(self.role)  # its own key, before anything is opened
+        config = node_config(config, keys, name)
+        self.config = config
         self.cell = config.cell
         self._rng = rng if rng is not None else np.random.default_rng()
         try:
@@ -299,6 +374,9 @@ class Node:
             raise TransportError(f"node {name!r} could not open its zenoh session "
                                  f"(connect {list(config.connect)}, listen "
                                  f"{list(config.listen)}): {exc}") from None
+        self.session_id = session_id(self.session.info.zid())
+        self.signer = Signer(keys, self.role, self.session_id)
+        self.verifier = Verifier(keys)
         self._closables: list[TypedPublisher[Any] | TypedSubscriber[Any]] = []
 
     def key(self, topic: Topic, node: str | None = None) -> str:
@@ -324,11 +402,18 @@ class Node:
     @overload
     def publisher(self, topic: Topic) -> TypedPublisher[Any]: ...
     def publisher(self, topic: Topic) -> TypedPublisher[Any]:
-        """Declare a publisher for ``topic`` with a fresh random source id."""
+        """Declare a publisher for ``topic`` with a fresh random source id (own role's only)."""
         if topic is Topic.HEALTH:
             raise ConfigError("HEALTH carries liveliness tokens; use hri.transport.health")
+        key = self.key(topic)
+        allowed = sender_role(topic, key, self.config.senders())
+        if allowed is not self.role:
+            raise ConfigError(
+                f"node {self.name!r} may not publish {topic.name}: receivers accept it only "
+                f"from {allowed.value if allowed is not None else 'no role'!r}")
         source = int(self._rng.integers(1, 2**63, dtype=np.int64))
-        pub: TypedPublisher[Any] = TypedPublisher(self.session, self.key(topic), topic, source)
+        pub: TypedPublisher[Any] = TypedPublisher(self.session, key, topic, source,
+                                                  self.signer.for_key(key))
         self._closables.append(pub)
         return pub
 
@@ -372,9 +457,16 @@ class Node:
             raise ConfigError("HEALTH carries liveliness tokens; use hri.transport.health")
         if topic in PER_NODE_TOPICS and node is None:
             node = "*"
+        key = key_expr(self.cell, topic, node)
+        senders = self.config.senders()
+        if node != "*":
+            sender = sender_role(topic, key, senders)
+            if sender is None:
+                raise ConfigError(f"no node may publish {key}: {node!r} is not a role")
+            self.verifier.require(sender)  # the key to check it, before any frame comes
         sub: TypedSubscriber[Any] = TypedSubscriber(
-            self.session, key_expr(self.cell, topic, node), topic, callback=callback,
-            queue_size=queue_size, max_bytes=max_bytes)
+            self.session, key, topic, verifier=self.verifier, senders=senders,
+            callback=callback, queue_size=queue_size, max_bytes=max_bytes)
         self._closables.append(sub)
         return sub
 

@@ -111,8 +111,8 @@ def _attach(built: Any, marks: Marks, measuring: Any) -> None:
         node.on_apply = mark("applied")
 
 
-def _node_process(name: str, cfg: Any, origin: float, port: int, ready: Any, measuring: Any,
-                  done: Any, out: Any) -> None:
+def _node_process(name: str, cfg: Any, origin: float, port: int, keys: Any, ready: Any,
+                  measuring: Any, done: Any, out: Any) -> None:
     """One node of the benchmark in its own process; sends its marks to ``out`` at the end."""
     import threading
 
@@ -146,13 +146,14 @@ def _node_process(name: str, cfg: Any, origin: float, port: int, ready: Any, mea
         out.put((name, marks, cpu[1] - cpu[0], p0, p1, rss_mib()))
 
     run_node(name, cfg, stop, origin=origin, transport=loopback_peer(port, cfg.transport.cell),
-             on_built=built)
+             on_built=built, keys=keys)
 
 
 def _run_processes(args: argparse.Namespace) -> dict[str, Any]:
     import multiprocessing as mp
 
     from hri.pipeline.live import ARM_PHASE, PERCEPTION_ARENAS, TRIM_S
+    from hri.transport.auth import CellKeys
     from hri.transport.config import free_port, loopback_hub
     from hri.transport.session import Node
 
@@ -163,11 +164,13 @@ def _run_processes(args: argparse.Namespace) -> dict[str, Any]:
     port = free_port()
     names = ("simulation", "controller", "safety", "perception")
     procs = []
-    with Node(loopback_hub(port, cfg.transport.cell), "hub"):
+    keys = CellKeys.generate(cfg.transport.cell)  # in memory, handed to each node process
+    with Node(loopback_hub(port, cfg.transport.cell), "supervisor", keys=keys):
         origin = time.monotonic()
         for name in names:
             proc = ctx.Process(target=_node_process, name=f"e2e-{name}", daemon=True,
-                               args=(name, cfg, origin, port, ready, measuring, done, out))
+                               args=(name, cfg, origin, port, keys, ready, measuring, done,
+                                     out))
             proc.start()
             procs.append(proc)
         try:

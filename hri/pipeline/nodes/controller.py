@@ -3,9 +3,9 @@
 Each cycle it builds the `control.safety` scene from the arm's last measured state and the
 newest perceived hitboxes and decides the time scaling (`limits.decide`). It brakes when
 perception is late (older than ``max_perception_age_s``), missing (the perception or safety
-node's liveliness token is gone: `HealthWatcher`), invalid, when no arm state came or the newest
-is older than ``max_arm_state_age_s``, or when its own clock jumps backwards. Every fault is
-counted and named in ``watchdog`` — none is ignored.
+node is gone: no signed heartbeat, its link or token lost — `HealthWatcher`), invalid, when
+no arm state came or the newest is older than ``max_arm_state_age_s``, or when its own clock
+jumps backwards. Every fault is counted and named in ``watchdog`` — none is ignored.
 
 Nominal link speeds (at time scale 1) are an upper bound. With the cell's task known (the same
 ``cell.toml``), it is the largest link speed over the task's segments, each at the synchronised
@@ -33,7 +33,7 @@ from hri.core.messages import ArmState, BodyRegion, HitboxSet, SpeedCommand
 from hri.pipeline.config import SafetyConfig
 from hri.pipeline.nodes.lockstep import pull
 from hri.pipeline.window import SampleWindow
-from hri.transport.health import HealthWatcher
+from hri.transport.health import HEARTBEAT_TIMEOUT_S, HealthWatcher
 from hri.transport.keys import Topic
 from hri.transport.session import Node, TypedPublisher, TypedSubscriber
 
@@ -141,7 +141,10 @@ class ControllerNode:
     fast this machine is); watch: node names whose liveliness is required (empty: none);
     history: samples kept per counter series (None: all; live nodes keep a bounded window);
     max_arm_state_age_s: brake when the newest arm state is older than this [s] (the live
-    node: ``[safety].max_arm_state_age_s``; in-process runs hand one in every period).
+    node: ``[safety].max_arm_state_age_s``; in-process runs hand one in every period);
+    liveness_timeout_s: a watched node without a signed heartbeat for this long is gone (None:
+    only a lost link, token or a STOPPING heartbeat count, for lock-step replay, where wall
+    time says nothing).
     """
 
     def __init__(self, robot: Robot, cfg: SafetyConfig, params: SafetyParams,
@@ -150,7 +153,8 @@ class ControllerNode:
                  task_waypoints: FloatArray | None = None,
                  on_outcome: Callable[[ControlOutcome], None] | None = None,
                  history: int | None = None,
-                 max_arm_state_age_s: float = math.inf) -> None:
+                 max_arm_state_age_s: float = math.inf,
+                 liveness_timeout_s: float | None = HEARTBEAT_TIMEOUT_S) -> None:
         self.robot = robot
         self.cfg = cfg
         self.params = params
@@ -179,7 +183,7 @@ class ControllerNode:
             self._sub_arm = node.subscriber(Topic.ARM_STATE, queue_size=64)
             self._pub = node.publisher(Topic.COMMAND)
             if watch:
-                self._health = HealthWatcher(node)
+                self._health = HealthWatcher(node, timeout_s=liveness_timeout_s)
 
     # -- inputs --------------------------------------------------------------------------------
     def offer_hitboxes(self, msg: HitboxSet) -> None:
