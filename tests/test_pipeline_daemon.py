@@ -13,6 +13,7 @@ import pytest
 
 from hri.core.messages import ArmState, SpeedCommand
 from hri.pipeline.config import CellConfig, load_cell_config
+from hri.pipeline.live import cell_keys
 from hri.pipeline.supervisor import STOP_ORDER, Supervisor
 from hri.transport.config import free_port, loopback_peer
 from hri.transport.health import HealthWatcher
@@ -61,7 +62,9 @@ def test_killed_perception_brakes_the_arm_and_is_restarted(tmp_path: Path) -> No
     stop = threading.Event()
     commands: list[tuple[float, SpeedCommand]] = []
     states: list[tuple[float, ArmState]] = []
-    with Node(loopback_peer(port, cfg.transport.cell), "recorder") as obs:
+    # The supervisor made the cell's keys (under the suite's XDG_STATE_HOME); the observer
+    # checks what it receives with them, as the nodes do.
+    with Node(loopback_peer(port, cfg.transport.cell), "recorder", keys=cell_keys(cfg)) as obs:
         obs.subscriber(Topic.COMMAND, callback=lambda m: commands.append((time.monotonic(), m)))
         obs.subscriber(Topic.ARM_STATE, callback=lambda m: states.append((time.monotonic(), m)))
         watcher = HealthWatcher(obs)

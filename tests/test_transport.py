@@ -39,7 +39,7 @@ from hri.transport.config import free_port, loopback_hub, loopback_peer
 from hri.transport.health import AliveToken, HealthWatcher
 from hri.transport.keyfiles import load_or_create
 from hri.transport.keys import Topic
-from hri.transport.session import Node, TransportError
+from hri.transport.session import Node, ReceiveStats, TransportError, undeclare
 
 DEADLINE_S = 10.0  # generous: 2 shared cores; nothing waits this long when things work
 CELL = "testcell"
@@ -111,7 +111,7 @@ def test_every_topic_delivers_its_message(cell: dict[str, Node]) -> None:
         pubs[topic].publish(msg)
     for topic, msg in SAMPLES.items():
         assert subs[topic].recv(DEADLINE_S) == msg, topic  # seq 0 == the sample's default
-        assert subs[topic].stats().accepted == 1
+        assert subs[topic].stats() == ReceiveStats(received=1, accepted=1), topic
 
 
 def test_publisher_refuses_wrong_type(cell: dict[str, Node]) -> None:
@@ -253,7 +253,9 @@ def test_wait_for_peers_reports_an_absent_hub() -> None:
 def test_watcher_sees_token_arrive_and_leave(cell: dict[str, Node]) -> None:
     a, b = cell["perception"], cell["supervisor"]
     early = AliveToken(a)  # started before the watcher: its next heartbeat says so
-    with HealthWatcher(b) as watcher:
+    # No heartbeat timeout: only what the node does (stop, withdraw) may count here, not how
+    # late a loaded machine runs its heartbeat thread.
+    with HealthWatcher(b, timeout_s=None) as watcher:
         assert watcher.wait_until("perception", True, DEADLINE_S)
         early.close()
         assert watcher.wait_until("perception", False, DEADLINE_S)
@@ -293,7 +295,7 @@ def test_a_token_alone_is_not_life(cell: dict[str, Node]) -> None:
 
 def undeclare_all(*entities: object) -> None:
     for e in entities:
-        e.undeclare()  # type: ignore[attr-defined]
+        undeclare(e)
 
 
 CHILD = """

@@ -28,7 +28,7 @@ from hri.transport.config import (
 )
 from hri.transport.health import AliveToken, HealthWatcher
 from hri.transport.keys import Topic
-from hri.transport.session import Node, TransportError, node_config
+from hri.transport.session import Node, TransportError, node_config, undeclare
 
 DEADLINE_S = 10.0
 CELL = "seccell"
@@ -121,7 +121,7 @@ def test_each_role_publishes_only_its_own_topics(router: int) -> None:
         with HealthWatcher(ctrl) as watcher, AliveToken(perc):
             assert watcher.wait_until("perception", True, DEADLINE_S)
         for e in (watch, forged_token, own_token):
-            e.undeclare()
+            undeclare(e)
     finally:
         for n in nodes.values():
             n.close()

@@ -42,9 +42,11 @@ __all__ = ["HEARTBEAT_PERIOD_S", "HEARTBEAT_TIMEOUT_S", "AliveToken", "HealthEve
 
 HEARTBEAT_PERIOD_S = 0.05
 """A node signs a heartbeat this often [s]."""
-HEARTBEAT_TIMEOUT_S = 0.5
-"""A node with no heartbeat for this long [s] is gone (a hung process; a killed one is seen at
-once by its link). Ten periods: a loaded machine delays a heartbeat thread, not by 0.5 s."""
+HEARTBEAT_TIMEOUT_S = 1.0
+"""A node with no heartbeat for this long [s] is gone: a hung process (a killed one is seen at
+once by its link). Twenty periods, so a heavily loaded machine does not brake the arm for a
+late heartbeat thread; a hung perception or safety node is braked for sooner by its stale
+hitboxes (``[safety].max_perception_age_s``)."""
 REVIVE_SEQ = 3
 
 Cause = Literal["heartbeat", "stopping", "token_gone", "link_closed", "timeout"]
