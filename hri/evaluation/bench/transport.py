@@ -206,12 +206,13 @@ def _read_line(proc: subprocess.Popen[str], timeout_s: float) -> str:
         return ""
 
 
-def _time_loss(port: int, cell: str, key_dir: str, watcher: Any, forged: bool,
+def _time_loss(port: int, cell: str, key_dir: str, hub: Any, watcher: Any, forged: bool,
                kills: list[float], hidden: list[bool]) -> None:
     """Start a receiver, SIGKILL it, time until ``watcher`` sees it go [ms].
 
     forged: another session holds a liveliness token on the receiver's key meanwhile; a raw
-    token subscriber then records whether the real token's end was hidden from it.
+    token subscriber on the watcher's session (``hub``) then records whether the real token's
+    end was hidden from it.
     """
     import zenoh
 
@@ -221,7 +222,7 @@ def _time_loss(port: int, cell: str, key_dir: str, watcher: Any, forged: bool,
     token_key = key_expr(cell, Topic.HEALTH, RECEIVER)
     child = _start_receiver(port, cell, key_dir)
     forger: Any = None
-    held: list[Any] = []  # the forger's token and subscriber stay declared until the end
+    held: list[Any] = []  # the forger's tokens and the subscribers, declared until the end
     gone = threading.Event()
     try:
         if not watcher.wait_until(RECEIVER, True, 30.0):
@@ -229,11 +230,17 @@ def _time_loss(port: int, cell: str, key_dir: str, watcher: Any, forged: bool,
         if forged:
             forger = zenoh.open(loopback_peer(port, cell).to_zenoh())
             held.append(forger.liveliness().declare_token(token_key))
-            seen = threading.Event()
-            held.append(forger.liveliness().declare_subscriber(
-                token_key, lambda s: (seen.set() if s.kind == zenoh.SampleKind.PUT
-                                      else gone.set()), history=True))
-            seen.wait(10.0)
+            # A second token on the same link, declared after the forged one: once the hub
+            # has it, it has the forged one too.
+            sentinel = key_expr(cell, Topic.HEALTH, "bench-sentinel")
+            arrived = threading.Event()
+            held.append(hub.session.liveliness().declare_subscriber(
+                sentinel, lambda s: arrived.set(), history=True))
+            held.append(hub.session.liveliness().declare_subscriber(
+                token_key, lambda s: gone.set() if s.kind == zenoh.SampleKind.DELETE else None,
+                history=True))
+            held.append(forger.liveliness().declare_token(sentinel))
+            arrived.wait(10.0)
         t_kill = time.monotonic()
         child.send_signal(signal.SIGKILL)
         if watcher.wait_until(RECEIVER, False, 30.0):
@@ -243,6 +250,8 @@ def _time_loss(port: int, cell: str, key_dir: str, watcher: Any, forged: bool,
     finally:
         child.kill()
         child.wait(30.0)
+        for entity in held:
+            entity.undeclare()
         if forger is not None:
             forger.close()
 
@@ -319,7 +328,7 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
                     node.close()
             for i in range(max(0, 2 * args.kills - 1)):
                 forged = i % 2 == 0
-                _time_loss(port, cell, key_dir, watcher, forged,
+                _time_loss(port, cell, key_dir, hub, watcher, forged,
                            forged_ms if forged else kill_ms, hidden)
     skel = per_type["skeleton_set"]["latency_us"]
     result.update({
