@@ -5,7 +5,8 @@ longer changes what the arm does; a control run with a stolen key shows that the
 would have worked had the MAC not been checked, so each test can fail.
 
 - forged empty hitbox sets at 100 Hz leave the controller's time scales unchanged;
-- a frozen controller (SIGSTOP) plus forged speed commands leave the arm at rest;
+- a frozen controller (SIGSTOP) plus forged speed commands (and its own captured ones,
+  replayed) leave the arm at rest;
 - a forged liveliness token does not hide perception's death from the controller.
 """
 
@@ -235,9 +236,10 @@ def _run_arm(sim: SimulationNode, until: Callable[[], bool], max_s: float,
     return False
 
 
-def _command_forgers(port: int, cell: str, keys: CellKeys, stolen: bool,
-                     stop: threading.Event) -> tuple[Callable[[], None], list[Any]]:
-    """Forged full-speed commands at 500 Hz (unsigned, foreign key, the arm's own key)."""
+def _command_forgers(port: int, cell: str, keys: CellKeys, stolen: bool, stop: threading.Event,
+                     captured: list[bytes]) -> tuple[Callable[[], None], list[Any]]:
+    """Forged full-speed commands at 500 Hz (unsigned, foreign key, the arm's own key, and the
+    controller's own signed frames captured while it ran, replayed in order)."""
     held: list[Any] = []
     raw = raw_session(port, cell)
     held.append(raw)
@@ -264,6 +266,7 @@ def _command_forgers(port: int, cell: str, keys: CellKeys, stolen: bool,
             if not stolen:
                 raw_pub.put(encode(go, source=77, seq=i))
                 insider_pub.put(seal(encode(go, source=78, seq=i)))
+                raw_pub.put(captured[i % len(captured)])
             time.sleep(0.002)
     return forge, held
 
@@ -274,21 +277,27 @@ def test_a_frozen_controller_and_forged_commands_leave_the_arm_at_rest(
     robot = get_robot("panda")
     cfg = ControllerConfig()
     task = WaypointCycle.for_task(robot, TaskConfig(kind="waypoints"))
+    spy = raw_session(port, cell)  # anyone on the machine may listen to the commands
+    captured: list[bytes] = []
+    listening = spy.declare_subscriber(
+        f"hri/{cell}/control/command",
+        lambda s: captured.append(s.payload.to_bytes()) if len(captured) < 2000 else None)
     with Node(loopback_peer(port, cell), "simulation", keys=keys) as node:
         sim = SimulationNode(robot, cfg, task, node, keep_series=False)
         assert sim._sub is not None  # noqa: SLF001
         controller = _start(CONTROLLER, str(port), cell, str(key_dir))
         try:
             qd: list[float] = []
-            assert _run_arm(sim, lambda: bool(qd) and qd[-1] > 0.1, 30.0, qd), \
-                "the real controller never moved the arm"
+            assert _run_arm(sim, lambda: bool(qd) and qd[-1] > 0.1 and len(captured) >= 50,
+                            30.0, qd), "the real controller never moved the arm"
             controller.send_signal(signal.SIGSTOP)  # frozen: its link stays, it sends nothing
             assert _run_arm(sim, lambda: bool(qd) and qd[-1] < 1e-6, 30.0, qd), \
                 "the arm's watchdog did not bring it to rest"
             accepted = sim._sub.stats().accepted  # noqa: SLF001
+            undeclare(listening)
             for stolen in (False, True):
                 stop = threading.Event()
-                forge, held = _command_forgers(port, cell, keys, stolen, stop)
+                forge, held = _command_forgers(port, cell, keys, stolen, stop, captured)
                 thread = threading.Thread(target=forge, daemon=True)
                 thread.start()
                 during: list[float] = []
@@ -302,9 +311,11 @@ def test_a_frozen_controller_and_forged_commands_leave_the_arm_at_rest(
                     assert max(during) == 0.0, "a forged command moved the arm"
                     stats = sim._sub.stats()  # noqa: SLF001
                     assert stats.accepted == accepted
-                    assert {"unsigned", "bad_mac", "wrong_sender"} <= set(stats.rejected)
-                    assert min(stats.rejected[r] for r in ("unsigned", "bad_mac",
-                                                           "wrong_sender")) >= 100
+                    assert min(stats.rejected.get(r, 0) for r in (
+                        "unsigned", "bad_mac", "wrong_sender")) >= 100
+                    # the captured real frames: each already seen from that publisher
+                    assert stats.rejected.get("replayed", 0) + stats.rejected.get(
+                        "out_of_order", 0) >= 100
                 else:  # the control: with the controller's real key the forgery moves it
                     assert max(during) > 0.1
         finally:
@@ -312,6 +323,7 @@ def test_a_frozen_controller_and_forged_commands_leave_the_arm_at_rest(
             controller.kill()
             controller.wait(DEADLINE_S)
             sim.close()
+            spy.close()
 
 
 # --- 3. a forged liveliness token -----------------------------------------------------------
