@@ -19,10 +19,12 @@ from hri.pipeline.cellclock import (
     describe_offset,
     join_cell_clock,
 )
+from hri.transport.auth import CellKeys
 from hri.transport.config import free_port, loopback_hub, loopback_peer
 from hri.transport.session import Node
 
 CELL = "clock-test"
+KEYS = CellKeys.generate(CELL)
 
 
 def test_offset_window_is_the_lead_less_the_smallest_delay() -> None:
@@ -62,7 +64,7 @@ def test_describe_offset_names_the_direction_and_the_limit() -> None:
 @pytest.fixture
 def hub() -> Iterator[tuple[Node, int]]:
     port = free_port()
-    with Node(loopback_hub(port, CELL), "supervisor") as node:
+    with Node(loopback_hub(port, CELL), "supervisor", keys=KEYS) as node:
         yield node, port
 
 
@@ -71,7 +73,7 @@ def test_a_lone_node_joins_the_daemons_clock_never_ahead(hub: tuple[Node, int]) 
     origin = time.monotonic() - 1000.0  # the daemon has run for 1000 s
     announcer = ClockAnnouncer(sup, lambda: time.monotonic() - origin, period_s=0.02)
     try:
-        with Node(loopback_peer(port, CELL), "controller") as node:
+        with Node(loopback_peer(port, CELL), "controller", keys=KEYS) as node:
             node.wait_for_peers(1, 5.0)
             joined = join_cell_clock(node, timeout_s=5.0)
     finally:
@@ -84,7 +86,7 @@ def test_a_lone_node_joins_the_daemons_clock_never_ahead(hub: tuple[Node, int]) 
 
 def test_no_daemon_means_no_clock_and_says_what_to_start(hub: tuple[Node, int]) -> None:
     _, port = hub
-    with Node(loopback_peer(port, CELL), "perception") as node, \
+    with Node(loopback_peer(port, CELL), "perception", keys=KEYS) as node, \
             pytest.raises(ClockError) as err:
         join_cell_clock(node, timeout_s=0.3)
     assert "'perception' heard no cell clock within 0.3 s" in str(err.value)
@@ -101,7 +103,7 @@ def test_a_node_whose_clock_parts_from_the_cells_stops(hub: tuple[Node, int], sk
                                period_s=0.02)
     stop = threading.Event()
     try:
-        with Node(loopback_peer(port, CELL), "safety") as node:
+        with Node(loopback_peer(port, CELL), "safety", keys=KEYS) as node:
             check = ClockCheck(node, origin - 5.0, 0.01, lambda _why: stop.set())
             assert stop.wait(10.0), "the node kept running on a clock 1 s off"
             check.close()
@@ -119,7 +121,7 @@ def test_a_node_on_the_cells_clock_keeps_running(hub: tuple[Node, int]) -> None:
     announcer = ClockAnnouncer(sup, lambda: time.monotonic() - origin, period_s=0.02)
     faults: list[str] = []
     try:
-        with Node(loopback_peer(port, CELL), "safety") as node:
+        with Node(loopback_peer(port, CELL), "safety", keys=KEYS) as node:
             check = ClockCheck(node, origin, 0.01, faults.append)
             deadline = time.monotonic() + 10.0
             while check.window.count < 20 and time.monotonic() < deadline:

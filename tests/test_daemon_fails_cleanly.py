@@ -19,7 +19,7 @@ import pytest
 from hri.cli.main import main
 from hri.core.messages import SpeedCommand
 from hri.pipeline.config import CellConfig, load_cell_config
-from hri.pipeline.live import HUB_ENV, ORIGIN_ENV, PlayClock
+from hri.pipeline.live import HUB_ENV, ORIGIN_ENV, PlayClock, cell_keys
 from hri.pipeline.supervisor import Supervisor
 from hri.transport.config import free_port, loopback_peer
 from hri.transport.keys import Topic
@@ -163,7 +163,7 @@ nodes = ["safety", "controller", "simulation"]
 
     runner = threading.Thread(target=sup.run, args=(stop,), daemon=True)
     lone: subprocess.Popen[str] | None = None
-    with Node(loopback_peer(port, cfg.transport.cell), "recorder") as obs:
+    with Node(loopback_peer(port, cfg.transport.cell), "recorder", keys=cell_keys(cfg)) as obs:
         obs.subscriber(Topic.COMMAND, callback=on_command)
         sup.start()
         runner.start()
