@@ -109,3 +109,22 @@ def test_a_router_daemon_carries_signed_commands_to_an_authenticated_observer(
             runner.join(30.0)
         else:
             sup.shutdown()
+
+
+@needs_balancing
+def test_hri_run_check_refuses_keys_inside_the_repository(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from hri.cli.main import main
+
+    path = tmp_path / "cell.toml"
+    path.write_text(f"""
+[transport]
+cell = "check-keys"
+key_dir = "{REPO / 'configs' / 'keys'}"
+[source]
+path = "{BALANCING}"
+""")
+    assert main(["run", "--config", str(path), "--check"]) == 2
+    err = capsys.readouterr().err
+    assert "[transport].key_dir" in err and "keys must never be committed" in err
+    assert not (REPO / "configs" / "keys").exists()

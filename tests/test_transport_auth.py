@@ -192,3 +192,17 @@ def test_default_key_folder_is_the_users_state_folder() -> None:
         Path("/s/hri/c1/keys")
     assert default_key_dir("c1", {"HOME": "/h"}) == Path("/h/.local/state/hri/c1/keys")
     assert os.environ["XDG_STATE_HOME"] not in str(Path(__file__).resolve())  # conftest's
+
+
+def test_the_check_refuses_what_loading_would_and_creates_nothing(tmp_path: Path) -> None:
+    from hri.transport.keyfiles import check
+
+    check(CELL, tmp_path / "keys")  # absent: the first start will make them
+    assert not (tmp_path / "keys").exists()
+    subprocess.run(["git", "init", "-q", str(tmp_path / "repo")], check=True)
+    with pytest.raises(ConfigError, match="inside the repository"):
+        check(CELL, tmp_path / "repo" / "keys")
+    load_or_create(CELL, tmp_path / "keys")
+    (tmp_path / "keys" / "controller.key").chmod(0o640)
+    with pytest.raises(ConfigError, match="controller.key has mode 0640"):
+        check(CELL, tmp_path / "keys")

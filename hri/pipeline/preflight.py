@@ -2,8 +2,9 @@
 
 `hri run` (and `hri run --check`) builds the parts each node builds from ``cell.toml`` without
 starting them: the recording and its views, the arm's task against its joint limits, the safety
-node's calibration from ``[safety].profile``. A problem found here stops the daemon before it
-starts; found by a node, it would restart that node until the supervisor gives up.
+node's calibration from ``[safety].profile``, the cell's key folder (read, never created
+here). A problem found here stops the daemon before it starts; found by a node, it would
+restart that node until the supervisor gives up.
 """
 
 from __future__ import annotations
@@ -35,15 +36,20 @@ def preflight(cfg: CellConfig) -> Preflight:
     from control.tasks.cycle import WaypointCycle
     from hri.pipeline.nodes.safety import SafetyNode, profile_mismatch, safety_params
     from hri.pipeline.replay import build_scene
+    from hri.transport import keyfiles
 
     problems: list[str] = []
     warnings: list[str] = []
+    try:
+        keyfiles.check(cfg.transport.cell, keyfiles.key_dir(cfg.transport))
+    except ConfigError as exc:
+        problems.append(str(exc))
     try:
         scene = build_scene(cfg, None)  # the recording, its views, the arm's placement
     except HriError as exc:
         key = ("[perception].views" if cfg.perception.views else "[source].views"
                if cfg.source.views else "[source].path")
-        return Preflight((f"{key}: {exc}",), ())
+        return Preflight((*problems, f"{key}: {exc}"), ())
     if cfg.source.kind == "cameras":
         from perception.recording import read_recording_info
 

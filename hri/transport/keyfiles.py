@@ -23,7 +23,8 @@ from hri.core.errors import ConfigError
 from hri.transport.auth import KEY_BYTES, CellKeys
 from hri.transport.config import NodeRole, TransportConfig
 
-__all__ = ["DICTIONARY_NAME", "default_key_dir", "key_dir", "load_or_create", "write_dictionary"]
+__all__ = ["DICTIONARY_NAME", "check", "default_key_dir", "key_dir", "load_or_create",
+           "write_dictionary"]
 
 log = logging.getLogger("hri.transport")
 
@@ -99,9 +100,17 @@ def _read_key(path: Path) -> bytes:
     return key
 
 
-def load_or_create(cell: str, directory: Path) -> CellKeys:
-    """Read the cell's keys from ``directory``, creating all of them at the first start."""
-    directory = directory.expanduser().absolute()
+def _read_all(cell: str, directory: Path) -> CellKeys:
+    keys: dict[NodeRole, bytes] = {}
+    for role in NodeRole:
+        path = directory / f"{role.value}{SUFFIX}"
+        if path.is_file():
+            keys[role] = _read_key(path)
+    return CellKeys(cell, keys, origin=str(directory))
+
+
+def _check_place(directory: Path) -> bool:
+    """Refuse a folder the keys may not live in; True when it already holds keys."""
     repo = _inside_repository(directory)
     if repo is not None:
         raise ConfigError(f"[transport].key_dir {directory} lies inside the repository {repo}; "
@@ -109,20 +118,30 @@ def load_or_create(cell: str, directory: Path) -> CellKeys:
                           "repository (default $XDG_STATE_HOME/hri/<cell>/keys)")
     if directory.exists() and not directory.is_dir():
         raise ConfigError(f"[transport].key_dir {directory} is a file; accepted: a folder")
-    if not directory.is_dir() or not any(directory.glob(f"*{SUFFIX}")):
+    if directory.is_dir() and any(directory.glob(f"*{SUFFIX}")):
+        return True
+    if directory.is_dir() and any(directory.iterdir()):
+        raise ConfigError(f"[transport].key_dir {directory} holds files but no keys; "
+                          "accepted: the cell's key folder, or an absent or empty one "
+                          "(the keys are created there)")
+    return False
+
+
+def check(cell: str, directory: Path) -> None:
+    """Raise what `load_or_create` would refuse, creating nothing (`hri run --check`)."""
+    directory = directory.expanduser().absolute()
+    if _check_place(directory):
+        _read_all(cell, directory)
+
+
+def load_or_create(cell: str, directory: Path) -> CellKeys:
+    """Read the cell's keys from ``directory``, creating all of them at the first start."""
+    directory = directory.expanduser().absolute()
+    if not _check_place(directory):
         if directory.is_dir():
-            if any(directory.iterdir()):
-                raise ConfigError(f"[transport].key_dir {directory} holds files but no keys; "
-                                  "accepted: the cell's key folder, or an absent or empty one "
-                                  "(the keys are created there)")
-            directory.rmdir()
+            directory.rmdir()  # empty: made afresh in one step
         _create_all(directory)
-    keys: dict[NodeRole, bytes] = {}
-    for role in NodeRole:
-        path = directory / f"{role.value}{SUFFIX}"
-        if path.is_file():
-            keys[role] = _read_key(path)
-    return CellKeys(cell, keys, origin=str(directory))
+    return _read_all(cell, directory)
 
 
 def write_dictionary(keys: CellKeys, directory: Path) -> Path:
