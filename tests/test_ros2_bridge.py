@@ -37,7 +37,7 @@ from hri.pipeline.nodes.ros2 import Ros2BridgeNode
 from hri.pipeline.nodes.safety import safety_params
 from hri.pipeline.replay import Cell
 from hri.ros2.participant import RosParticipant
-from hri.transport.config import free_port
+from hri.transport.config import NodeRole, free_port
 from hri.transport.keys import Topic
 
 rosbags = pytest.importorskip("rosbags.typesys", reason="pip install -e .[ros2] (rosbags)")
@@ -141,7 +141,9 @@ def rig(cfg: Ros2Config, cell_name: str) -> Iterator[Rig]:
     ros_side = _session(f"tcp/127.0.0.1:{port}")
     now = [100.0]
     try:
-        with Cell.loopback(cell_name, names=("controller", "ros2")) as cell:
+        sender = NodeRole.ROS2 if cfg.arm_state else NodeRole.SIMULATION
+        with Cell.loopback(cell_name, names=("controller", "ros2", "safety", "perception"),
+                           arm_state_sender=sender) as cell:
             ros_cfg = replace(cfg, connect=(f"tcp/127.0.0.1:{port}",))
             with RosParticipant(ros_cfg.transport(), domain_id=cfg.domain_id,
                                 namespace=cfg.namespace, node_name=cfg.node_name,
@@ -182,8 +184,10 @@ def test_plain_zenoh_subscribers_decode_what_the_bridge_publishes() -> None:
                 for k in (KEY_OVERRIDE, KEY_LIMITS, KEY_MARKERS, KEY_PERSON_3)]
         try:
             assert r.bridge.wait_ready(WAIT_S)
-            ctl = r.cell.nodes["controller"]
-            pubs = {t: ctl.publisher(t) for t in (Topic.COMMAND, Topic.HITBOXES, Topic.SKELETONS)}
+            n = r.cell.nodes  # each topic from its one role
+            pubs = {Topic.COMMAND: n["controller"].publisher(Topic.COMMAND),
+                    Topic.HITBOXES: n["safety"].publisher(Topic.HITBOXES),
+                    Topic.SKELETONS: n["perception"].publisher(Topic.SKELETONS)}
             for p in pubs.values():
                 assert p.wait_matched(WAIT_S)
             cmd = SpeedCommand(stamp_s=99.9, time_scale=0.35, link_speed=np.full(7, 0.4))
@@ -343,7 +347,8 @@ def test_the_bridge_writes_nothing_into_the_cell_but_the_arm_state(arm_state: bo
             assert marker.wait_matched(WAIT_S)
             marker.publish(Heartbeat(node="ros2", stamp_s=1.0))
             seen.wait(f"hri/{name}/heartbeat/ros2")
-            keys = set(seen.samples) - {f"hri/{name}/heartbeat/ros2"}
+            # the bridge's own heartbeats are its; the other nodes' are theirs
+            keys = set(seen.samples) - {f"hri/{name}/heartbeat/{n}" for n in r.cell.nodes}
             assert keys == ({f"hri/{name}/arm/state"} if arm_state else set())
         finally:
             spy.undeclare()  # type: ignore[no-untyped-call]

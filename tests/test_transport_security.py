@@ -13,7 +13,7 @@ import pytest
 
 from hri.core.errors import ConfigError
 from hri.core.messages import BodyRegion, Heartbeat, Hitbox, HitboxSet, Message, SpeedCommand
-from hri.transport.auth import CellKeys
+from hri.transport.auth import CellKeys, sender_role
 from hri.transport.codec import encode
 from hri.transport.config import (
     AccessPolicy,
@@ -319,3 +319,48 @@ def test_from_table_explains_wrong_fields(table: dict[str, object], text: str) -
     with pytest.raises(ConfigError) as err:
         from_table(table, env={})
     assert text in str(err.value)
+
+
+# --- the arm state's one sender: the simulation, or the ROS 2 bridge ------------------------
+
+def test_a_ros_arm_cell_takes_the_arm_state_from_the_bridge_only() -> None:
+    from hri.pipeline.config import from_mapping
+
+    joints = [f"panda_joint{i}" for i in range(1, 8)]
+    cfg = from_mapping({"ros2": {"arm_state": True, "joint_names": joints},
+                        "supervisor": {"nodes": ["perception", "safety", "controller"]}})
+    assert cfg.transport.arm_state_sender is NodeRole.ROS2
+    assert from_mapping({}).transport.arm_state_sender is NodeRole.SIMULATION
+    key = "hri/c1/arm/state"
+    assert sender_role(Topic.ARM_STATE, key, cfg.transport.senders()) is NodeRole.ROS2
+    assert sender_role(Topic.ARM_STATE, key) is NodeRole.SIMULATION
+    acl = AccessPolicy({r: (r.value,) for r in NodeRole}).rules("c1", cfg.transport.senders())
+    granted = {u for p in acl["policies"] if "publish_arm_state" in p["rules"]
+               for s in p["subjects"] for u in
+               next(x["usernames"] for x in acl["subjects"] if x["id"] == s)}
+    assert granted == {"ros2"}
+    with pytest.raises(ConfigError, match="arm_state_sender is 'perception'; accepted: "
+                       "'simulation', 'ros2'"):
+        TransportConfig(arm_state_sender=NodeRole.PERCEPTION)
+
+
+def test_the_simulations_arm_state_is_refused_where_the_bridge_is_the_arm() -> None:
+    from hri.core.messages import ArmState
+    from hri.pipeline.replay import Cell
+
+    with Cell.loopback("rosarm", names=("simulation", "ros2", "controller"),
+                       arm_state_sender=NodeRole.ROS2) as cell:
+        n = cell.nodes
+        with pytest.raises(ConfigError, match="may not publish ARM_STATE"):
+            n["simulation"].publisher(Topic.ARM_STATE)
+        sub = n["controller"].subscriber(Topic.ARM_STATE)
+        bridge = n["ros2"].publisher(Topic.ARM_STATE)
+        assert bridge.wait_matched(DEADLINE_S)
+        key = n["simulation"].key(Topic.ARM_STATE)
+        state = ArmState(stamp_s=1.0, q=np.zeros(7), qd=np.zeros(7))
+        n["simulation"].session.put(key, n["simulation"].signer.for_key(key).seal(
+            encode(state, source=5, seq=0)))
+        bridge.publish(state)
+        got = sub.recv(DEADLINE_S)
+        assert got is not None and sub.wait_handled(2, DEADLINE_S)
+        assert sub.stats().rejected == {"wrong_sender": 1} and sub.stats().accepted == 1

@@ -27,7 +27,7 @@ from hri.ros2.graph import (
     check_node_name,
     check_topic_name,
 )
-from hri.transport.config import TransportConfig, check_endpoint, from_table
+from hri.transport.config import NodeRole, TransportConfig, check_endpoint, from_table
 
 DEFAULT_CELL_PROFILE = PROFILES_DIR / "demo-cell.json"
 """The demo cell's measured perception profile (`hri eval cell`, `tools/perception_profile.py`)."""
@@ -764,6 +764,8 @@ def from_mapping(raw: Mapping[str, Any], *, base_dir: Path = Path("."),
         supervisor=_supervisor(_table(raw, "supervisor")), clock=_clock(_table(raw, "clock")),
         ros2=_ros2(_table(raw, "ros2"), dof))
     check_roles(cfg)
+    if cfg.ros2.arm_state:  # the bridge is the arm: every node accepts its arm state only
+        cfg = replace(cfg, transport=replace(cfg.transport, arm_state_sender=NodeRole.ROS2))
     return cfg
 
 

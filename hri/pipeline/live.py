@@ -100,7 +100,8 @@ def node_transport(cfg: CellConfig, name: str) -> TransportConfig:
     if t.mode == "router":
         return TransportConfig(cell=t.cell, mode="client", listen=(), connect=(hub,),
                                tls=t.tls, lease_s=t.lease_s,
-                               max_message_bytes=t.max_message_bytes, key_dir=t.key_dir)
+                               max_message_bytes=t.max_message_bytes, key_dir=t.key_dir,
+                               arm_state_sender=t.arm_state_sender)
     return replace(t, listen=("tcp/127.0.0.1:0",), connect=(hub,))
 
 

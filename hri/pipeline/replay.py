@@ -39,7 +39,7 @@ from hri.pipeline.scene import ReferencePerson, place_robot, reference_person, t
 from hri.pipeline.summary import Summary, percentiles_ms, quantiles, stage_stats_ms
 from hri.pipeline.timeline import PlayTimeline
 from hri.transport.auth import CellKeys
-from hri.transport.config import free_port, loopback_hub, loopback_peer
+from hri.transport.config import NodeRole, free_port, loopback_hub, loopback_peer
 from hri.transport.health import AliveToken
 from hri.transport.session import Node
 
@@ -90,16 +90,23 @@ class Cell:
     @staticmethod
     @contextlib.contextmanager
     def loopback(cell: str, names: tuple[str, ...] = NODE_ORDER, timeout_s: float = 5.0,
-                 keys: CellKeys | None = None) -> Iterator[Cell]:
-        """Open a hub on a free loopback port and one peer per node name."""
+                 keys: CellKeys | None = None,
+                 arm_state_sender: NodeRole = NodeRole.SIMULATION) -> Iterator[Cell]:
+        """Open a hub on a free loopback port and one peer per node name.
+
+        arm_state_sender: the role whose arm state the cell accepts (the ROS 2 bridge's when a
+        ROS arm driver is the arm).
+        """
         keys = keys if keys is not None else CellKeys.generate(cell)
         port = free_port()
-        hub = Node(loopback_hub(port, cell), "supervisor", keys=keys)
+        hub = Node(replace(loopback_hub(port, cell), arm_state_sender=arm_state_sender),
+                   "supervisor", keys=keys)
         nodes: dict[str, Node] = {}
         tokens: list[AliveToken] = []
         try:
             for n in names:
-                nodes[n] = Node(loopback_peer(port, cell), n, keys=keys)
+                nodes[n] = Node(replace(loopback_peer(port, cell),
+                                        arm_state_sender=arm_state_sender), n, keys=keys)
                 tokens.append(AliveToken(nodes[n]))
             for node in nodes.values():
                 node.wait_for_peers(1, timeout_s)
