@@ -173,11 +173,10 @@ def test_blocks_cell_raises_on_mujoco_warnings_and_refuses_a_bad_control_period(
 
 
 def test_built_in_blocks_domain_is_the_benchmark_domain() -> None:
-    from pathlib import Path
-
+    from control.planning.domains import BENCHMARKS
     from control.planning.pddl import parse_domain, parse_domain_text
-    shared = Path(__file__).resolve().parents[1] / ".." / "shared" / "benchmarks"
+
     ours = parse_domain_text(DOMAIN, "blocks.pddl")
-    theirs = parse_domain(shared / "ipc2000-blocks" / "domain.pddl")
+    theirs = parse_domain(BENCHMARKS / "ipc2000-blocks" / "domain.pddl")
     assert ours.predicates == theirs.predicates
     assert ours.actions == theirs.actions

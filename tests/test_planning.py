@@ -21,15 +21,15 @@ from control.planning import (
     solve,
     validate_plan,
 )
+from control.planning.domains import BENCHMARKS
 from control.planning.heuristics import INF, CompiledLMCut, LMCut
 from control.planning.pddl import Atom, Domain, Problem, parse_domain_text, parse_problem_text
 from control.planning.strips import StripsTask
 from hri.cli.main import main
 
-BENCH = Path(__file__).resolve().parents[1].parent / "shared" / "benchmarks"
+BENCH = BENCHMARKS
 BLOCKS = BENCH / "ipc2000-blocks"
 GRIPPER = BENCH / "ipc1998-gripper"
-needs_bench = pytest.mark.skipif(not BLOCKS.is_dir(), reason="../shared/benchmarks missing")
 
 
 def load(folder: Path, task: str) -> tuple[Domain, Problem]:
@@ -86,7 +86,6 @@ def grounded_distance(task: StripsTask, state: int) -> int:
     return INF
 
 
-@needs_bench
 def test_every_benchmark_file_parses_and_grounds_to_the_closed_form_sizes() -> None:
     domain = parse_domain(BLOCKS / "domain.pddl")
     problems = sorted(BLOCKS.glob("task*.pddl"))
@@ -109,7 +108,6 @@ def test_every_benchmark_file_parses_and_grounds_to_the_closed_form_sizes() -> N
         assert len(task.operators) == 2 + 8 * balls, path.name
 
 
-@needs_bench
 @pytest.mark.parametrize(("folder", "task"), [(BLOCKS, "task01"), (BLOCKS, "task02"),
                                               (BLOCKS, "task04"), (GRIPPER, "task01")])
 def test_optimal_searches_match_an_independent_lifted_bfs(folder: Path, task: str) -> None:
@@ -123,7 +121,6 @@ def test_optimal_searches_match_an_independent_lifted_bfs(folder: Path, task: st
         assert r.length == optimum, (search, heuristic)
 
 
-@needs_bench
 @pytest.mark.parametrize("task", ["task05", "task07", "task09"])
 def test_astar_with_incremental_lmcut_finds_plans_as_short_as_breadth_first(task: str) -> None:
     # 5-6 blocks: deep enough that most evaluations inherit cuts through several ancestors.
@@ -136,7 +133,6 @@ def test_astar_with_incremental_lmcut_finds_plans_as_short_as_breadth_first(task
         assert r.expanded < blind.expanded, heuristic
 
 
-@needs_bench
 @pytest.mark.parametrize("search", ["gbfs", "lazy", "backward", "astar"])
 @pytest.mark.parametrize(("folder", "task"), [(BLOCKS, "task03"), (BLOCKS, "task08"),
                                               (GRIPPER, "task02")])
@@ -150,7 +146,6 @@ def test_every_search_returns_a_valid_plan(search: str, folder: Path, task: str)
         validate_plan(d, p, r.plan[:-1])
 
 
-@needs_bench
 def test_greedy_solves_the_largest_blocks_task() -> None:
     d, p = load(BLOCKS, "task35")
     r = solve(d, p, "lazy", "hff", time.perf_counter)
@@ -171,7 +166,6 @@ def _random_states(task: StripsTask, seed: int, n: int) -> list[int]:
     return out
 
 
-@needs_bench
 @settings(max_examples=12, deadline=None)
 @given(seed=st.integers(0, 10_000), which=st.sampled_from(["task01", "task04", "gripper"]))
 def test_heuristics_are_ordered_and_admissible_ones_never_overestimate(seed: int,
@@ -192,7 +186,6 @@ def test_heuristics_are_ordered_and_admissible_ones_never_overestimate(seed: int
         assert (vcut == 0) == (dist == 0)
 
 
-@needs_bench
 @settings(max_examples=10, deadline=None)
 @given(seed=st.integers(0, 10_000), which=st.sampled_from(["task01", "task04", "gripper"]))
 def test_lmcut_successors_outside_its_cuts_keep_the_estimate_as_a_lower_bound(
@@ -229,7 +222,6 @@ def _cuts(memo: object) -> tuple[tuple[int, ...], ...]:
     return lmcut_compiled.decode(memo)
 
 
-@needs_bench
 @settings(max_examples=10, deadline=None)
 @given(seed=st.integers(0, 10_000), which=st.sampled_from(["task01", "task04", "gripper"]),
        exact_cut=st.booleans())
@@ -238,7 +230,6 @@ def test_incremental_lmcut_from_a_parents_cuts_never_overestimates(seed: int, wh
     _check_incremental_lmcut(seed, which, "python", exact_cut)
 
 
-@needs_bench
 @settings(max_examples=10, deadline=None)
 @given(seed=st.integers(0, 10_000), which=st.sampled_from(["task01", "task04", "gripper"]))
 def test_compiled_incremental_lmcut_never_overestimates(seed: int, which: str) -> None:
@@ -285,7 +276,6 @@ def _check_incremental_lmcut(seed: int, which: str, impl: str, exact_cut: bool) 
     assert inherited_ever
 
 
-@needs_bench
 def test_search_uses_the_compiled_lmcut_exactly_when_numba_is_there() -> None:
     # Without numba the kernel runs uncompiled (the tests above check it either way).
     task = ground(*load(BLOCKS, "task04"))
@@ -313,7 +303,6 @@ def test_unreachable_goal_is_reported_unsolvable(tmp_path: Path) -> None:
     assert json.loads(out.read_text())["plan"] is None
 
 
-@needs_bench
 def test_cli_prints_and_writes_the_plan(tmp_path: Path,
                                         capsys: pytest.CaptureFixture[str]) -> None:
     out = tmp_path / "plan.json"
@@ -330,7 +319,6 @@ def test_cli_prints_and_writes_the_plan(tmp_path: Path,
     validate_plan(d, p, data["plan"])
 
 
-@needs_bench
 def test_validator_names_the_failing_step() -> None:
     d, p = load(BLOCKS, "task01")
     with pytest.raises(PlanInvalidError, match=r"step 1 \(stack b a\): precondition "
@@ -410,7 +398,6 @@ def test_pddl_is_case_insensitive_and_comments_are_ignored() -> None:
     assert r.plan == ("(move a b)",)
 
 
-@needs_bench
 def test_bench_runs_ours_and_the_optimal_column_on_one_task() -> None:
     import argparse
 

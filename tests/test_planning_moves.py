@@ -1,15 +1,14 @@
 from __future__ import annotations
 
 import time
-from pathlib import Path
 
 import pytest
 
 from control.planning import PlanInvalidError, parse_domain, parse_problem, solve
+from control.planning.domains import BENCHMARKS
 from control.planning.moves import BlockLayout, initial_configuration, moves_from_plan
 
-BLOCKS = Path(__file__).resolve().parents[1].parent / "shared" / "benchmarks" / "ipc2000-blocks"
-pytestmark = pytest.mark.skipif(not BLOCKS.is_dir(), reason="../shared/benchmarks missing")
+BLOCKS = BENCHMARKS / "ipc2000-blocks"
 
 
 @pytest.mark.parametrize("task", ["task01", "task08", "task20"])

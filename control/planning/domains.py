@@ -1,9 +1,14 @@
-"""Built-in PDDL domains: the blocks world the demo and the execution tests plan in."""
+"""Built-in PDDL domains (the blocks world the demo plans in) and the shipped IPC benchmarks."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
+BENCHMARKS = Path(__file__).resolve().parent / "benchmarks"
+"""The IPC planning benchmarks shipped as package data: ipc2000-blocks/, ipc1998-gripper/."""
+
 # The 4-operator blocks world of IPC 2000 (the STRIPS + typing fragment of
-# ../shared/benchmarks/ipc2000-blocks/domain.pddl), written out so nothing needs shared files.
+# benchmarks/ipc2000-blocks/domain.pddl), as text so the demo needs no file.
 BLOCKS_DOMAIN = """
 (define (domain blocks)
   (:requirements :strips :typing)

@@ -41,8 +41,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="wall-clock limit per task and planner [s] (default 60)")
     parser.add_argument("--tasks", nargs="*", default=None, metavar="TASK",
                         help="only these tasks, e.g. blocks/task01 gripper/task03 (default all)")
-    parser.add_argument("--benchmarks", type=Path, default=REPO_ROOT.parent / "shared" /
-                        "benchmarks", help="folder holding ipc2000-blocks/ and ipc1998-gripper/")
+    from control.planning.domains import BENCHMARKS
+
+    parser.add_argument("--benchmarks", type=Path, default=BENCHMARKS,
+                        help="folder holding ipc2000-blocks/ and ipc1998-gripper/ (default: "
+                        "the shipped IPC tasks, control/planning/benchmarks)")
     parser.add_argument("--venv", type=Path, default=REPO_ROOT / "build" / "bench-venv",
                         help="venv for pyperplan (created with pip if missing)")
     from control.planning import HEURISTICS, SEARCHES
