@@ -24,10 +24,11 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     )
     parser.add_argument("domain", type=Path, help="PDDL domain file")
     parser.add_argument("problem", type=Path, help="PDDL problem file")
-    parser.add_argument("--search", choices=SEARCHES, default="gbfs",
-                        help="gbfs: eager greedy best-first; lazy: lazy greedy with helpful "
-                        "actions; astar: A* (optimal with hmax/lmcut/blind); bfs: "
-                        "breadth-first; backward: greedy regression search (default: gbfs)")
+    parser.add_argument("--search", choices=SEARCHES, default="lazy",
+                        help="lazy: lazy greedy with helpful actions, the fastest satisficing "
+                        "search (default); gbfs: eager greedy best-first; astar: A* (optimal "
+                        "with hmax/lmcut/blind); bfs: breadth-first; backward: greedy "
+                        "regression search")
     parser.add_argument("--heuristic", choices=HEURISTICS, default=None,
                         help="default: hff, or lmcut with --search astar")
     parser.add_argument("--time-limit-s", type=float, default=None,

@@ -1,13 +1,16 @@
-"""Planner benchmark: ours against pyperplan (PyPI, own venv) on the IPC blocks and gripper tasks.
+"""Planner benchmark: ours against pyperplan and Fast Downward on the IPC blocks and gripper tasks.
 
-Both planners run as one subprocess per task (a three-line driver over each library) with the
-same wall-clock limit, so both pay their interpreter start-up; `seconds` is that subprocess
-wall time. The comparable pyperplan
-configuration is greedy best-first search with hFF (`-s gbf -H hff`, eager, no preferred
-operators), matched by our `--search gbfs --heuristic hff`. Every plan of either planner is
-replayed on the lifted domain by our validator. An optional third column solves the blocks
-tasks of up to `--optimal-max-blocks` blocks optimally (A* + incremental LM-cut, compiled
-by Numba when it is installed).
+Every planner runs as one subprocess per task (a three-line driver over each library, Fast
+Downward's own driver) with the same wall-clock limit, so each pays its interpreter start-up;
+`seconds` is that subprocess wall time. The comparable pyperplan configuration is greedy
+best-first search with hFF (`-s gbf -H hff`, eager, no preferred operators), matched by our
+`--search gbfs --heuristic hff`; Fast Downward's lama-first (lazy greedy, hFF and landmarks,
+preferred operators; `up-fast-downward`, optional) is the second anchor, the state of the art
+that `hri plan`'s default (lazy greedy + hFF + helpful actions) is measured against. Ratios are
+taken on the tasks both planners of a pair solve. Every plan of every planner is replayed on
+the lifted domain by our validator. `--random-blocks` adds uniformly random blocks tasks larger
+than the IPC ones. An optional column solves the blocks tasks of up to `--optimal-max-blocks`
+blocks optimally (A* + incremental LM-cut, compiled by Numba when it is installed).
 """
 
 from __future__ import annotations
@@ -16,6 +19,7 @@ import argparse
 import json
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 from typing import Any
@@ -62,6 +66,20 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         "(0: skip; default 10)")
     parser.add_argument("--no-pyperplan", action="store_true",
                         help="skip pyperplan (development only; no speedup is reported)")
+    parser.add_argument("--no-fast-downward", action="store_true",
+                        help="skip Fast Downward even when up-fast-downward is installed")
+    parser.add_argument("--random-blocks", type=_int_list, default=[], metavar="N,N",
+                        help="also uniformly random blocks tasks of these sizes, e.g. 24,27")
+    parser.add_argument("--random-seeds", type=_int_list, default=[0, 1, 2], metavar="S,S",
+                        help="seeds of the random blocks tasks (default 0,1,2)")
+
+
+def _int_list(text: str) -> list[int]:
+    try:
+        return [int(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected comma-separated integers, got {text!r}"
+                                         ) from None
 
 
 def ensure_venv(venv: Path) -> Path:
@@ -146,7 +164,31 @@ def run_pyperplan(python: Path, domain: Path, problem: Path, limit_s: float) -> 
     return _entry(plan, seconds, True)
 
 
-def _selected(benchmarks: Path, wanted: list[str] | None) -> list[tuple[str, Path, Path]]:
+def run_fast_downward(driver: Path, domain: Path, problem: Path,
+                      limit_s: float) -> dict[str, Any]:
+    """Solve one task with Fast Downward lama-first; its plan is checked by our validator."""
+    from control.planning import PlanInvalidError, parse_domain, parse_problem, validate_plan
+    from hri.evaluation.bench import fast_downward
+
+    out = fast_downward.solve(driver, domain, problem, limit_s)
+    plan = out["plan"]
+    if plan is None:
+        entry = _entry(None, out["seconds"], None, out["error"])
+    else:
+        d = parse_domain(domain)
+        try:
+            validate_plan(d, parse_problem(problem, d), plan)
+            entry = _entry(plan, out["seconds"], True)
+        except PlanInvalidError as exc:
+            entry = _entry(plan, out["seconds"], False, str(exc))
+    entry["search_seconds"] = out["search_seconds"]
+    return entry
+
+
+def _selected(benchmarks: Path, wanted: list[str] | None, random_dir: Path | None,
+              sizes: list[int], seeds: list[int]) -> list[tuple[str, Path, Path]]:
+    from hri.evaluation.bench.random_blocks import problem_text
+
     tasks = []
     for dom in DOMAINS:
         short = dom.split("-", 1)[1]
@@ -154,7 +196,19 @@ def _selected(benchmarks: Path, wanted: list[str] | None) -> list[tuple[str, Pat
             name = f"{short}/{problem.stem}"
             if wanted is None or name in wanted:
                 tasks.append((name, benchmarks / dom / "domain.pddl", problem))
+    if random_dir is not None:
+        for n in sizes:
+            for seed in seeds:
+                name = f"random/blocks{n}-seed{seed}"
+                if wanted is None or name in wanted:
+                    problem = random_dir / f"blocks{n}-seed{seed}.pddl"
+                    problem.write_text(problem_text(n, seed))
+                    tasks.append((name, benchmarks / DOMAINS[0] / "domain.pddl", problem))
     return tasks
+
+
+def _is_blocks(name: str) -> bool:
+    return name.startswith(("blocks/", "random/blocks"))
 
 
 def run(args: argparse.Namespace) -> dict[str, Any]:
@@ -164,30 +218,73 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     if not (args.benchmarks / DOMAINS[0]).is_dir():
         raise ConfigError(f"benchmark folder {args.benchmarks} has no {DOMAINS[0]}/; pass "
                           "--benchmarks DIR")
+    from hri.evaluation.bench import fast_downward
+
     python = None if args.no_pyperplan else ensure_venv(args.venv)
+    driver = None if args.no_fast_downward else fast_downward.locate()
+    if driver is None and not args.no_fast_downward:
+        print(f"hri bench planner: Fast Downward is not installed (pip install "
+              f"{fast_downward.PACKAGE}, or the optional group planner-bench); its column is "
+              "left out", file=sys.stderr, flush=True)
     rows = []
-    for name, domain, problem in _selected(args.benchmarks, args.tasks):
-        row: dict[str, Any] = {"task": name}
-        row["ours"] = run_ours(domain, problem, args.search, args.heuristic, args.limit_s)
-        for extra in args.also:
-            row[f"ours_{extra}"] = run_ours(domain, problem, extra, args.heuristic,
-                                            args.limit_s)
-        if python is not None:
-            row["pyperplan"] = run_pyperplan(python, domain, problem, args.limit_s)
-        if name.startswith("blocks/") and args.optimal_max_blocks > 0:
-            n_blocks = _count_objects(problem)
-            row["blocks"] = n_blocks
-            if n_blocks <= args.optimal_max_blocks:
-                row["optimal"] = run_ours(domain, problem, "astar", "lmcut", args.limit_s)
-        rows.append(row)
-        print(json.dumps(row), file=sys.stderr, flush=True)
-    return summarize_rows(rows, args)
+    with tempfile.TemporaryDirectory(prefix="hri-random-blocks-") as random_dir:
+        tasks = _selected(args.benchmarks, args.tasks, Path(random_dir), args.random_blocks,
+                          args.random_seeds)
+        for name, domain, problem in tasks:
+            row: dict[str, Any] = {"task": name}
+            row["ours"] = run_ours(domain, problem, args.search, args.heuristic, args.limit_s)
+            for extra in args.also:
+                row[f"ours_{extra}"] = run_ours(domain, problem, extra, args.heuristic,
+                                                args.limit_s)
+            if python is not None:
+                row["pyperplan"] = run_pyperplan(python, domain, problem, args.limit_s)
+            if driver is not None:
+                row["fast_downward"] = run_fast_downward(driver, domain, problem,
+                                                         args.limit_s)
+            if _is_blocks(name):
+                n_blocks = _count_objects(domain, problem)
+                row["blocks"] = n_blocks
+                if 0 < n_blocks <= args.optimal_max_blocks:
+                    row["optimal"] = run_ours(domain, problem, "astar", "lmcut", args.limit_s)
+            rows.append(row)
+            print(json.dumps(row), file=sys.stderr, flush=True)
+    result = summarize_rows(rows, args)
+    result["config"]["fast_downward"] = (
+        f"{fast_downward.PACKAGE} --alias {fast_downward.ALIAS}" if driver is not None
+        else "skipped (--no-fast-downward)" if args.no_fast_downward
+        else f"not installed (pip install {fast_downward.PACKAGE})")
+    if args.random_blocks:
+        result["config"]["random_blocks"] = {
+            "sizes": args.random_blocks, "seeds": args.random_seeds,
+            "generator": "uniform random initial and goal states (hri.evaluation.bench.random_blocks)"}
+    return result
 
 
-def _count_objects(problem: Path) -> int:
+def pair_ratio(rows: list[dict[str, Any]], ours: str, anchor: str) -> dict[str, Any] | None:
+    """Time and plan-length totals of two columns on the tasks both solve; None if absent.
+
+    speedup: anchor seconds / ours seconds (> 1: ours faster).
+    """
+    both = [r for r in rows if ours in r and anchor in r and r[ours]["solved"]
+            and r[anchor]["solved"]]
+    if not any(anchor in r for r in rows):
+        return None
+    mine = sum(r[ours]["seconds"] for r in both)
+    theirs = sum(r[anchor]["seconds"] for r in both)
+    return {"tasks": len(both), "tasks_solved_only_by_ours":
+            sum(r[ours]["solved"] and not r[anchor]["solved"] for r in rows if anchor in r),
+            "tasks_solved_only_by_anchor":
+            sum(r[anchor]["solved"] and not r[ours]["solved"] for r in rows if anchor in r),
+            "ours_seconds": mine, "anchor_seconds": theirs,
+            "speedup": theirs / mine if both and mine > 0 else None,
+            "plan_length_sum_ours": sum(r[ours]["plan_length"] for r in both),
+            "plan_length_sum_anchor": sum(r[anchor]["plan_length"] for r in both)}
+
+
+def _count_objects(domain: Path, problem: Path) -> int:
     from control.planning import parse_domain, parse_problem
 
-    d = parse_domain(problem.parent / "domain.pddl")
+    d = parse_domain(domain)
     return len(parse_problem(problem, d).objects)
 
 
@@ -204,7 +301,7 @@ def summarize_rows(rows: list[dict[str, Any]], args: argparse.Namespace) -> dict
               and r["pyperplan"]["solved"]]
     ours_common = sum(r["ours"]["seconds"] for r in common)
     pyp_common = sum(r["pyperplan"]["seconds"] for r in common)
-    blocks = [r for r in rows if r["task"].startswith("blocks/")]
+    blocks = [r for r in rows if _is_blocks(r["task"])]
     optimal = [r for r in blocks if "optimal" in r]
     result: dict[str, Any] = {
         "tasks": rows,
@@ -248,5 +345,10 @@ def summarize_rows(rows: list[dict[str, Any]], args: argparse.Namespace) -> dict
             result[f"speedup_on_common_{extra}"] or 0.0) >= 10.0
         result["targets"][f"all_blocks_solved_{extra}"] = all(r[f"ours_{extra}"]["solved"]
                                                               for r in blocks)
+    columns = ["ours", *(f"ours_{extra}" for extra in args.also)]
+    result["solved"]["fast_downward"] = sum(r.get("fast_downward", {}).get("solved", False)
+                                            for r in rows)
+    result["vs_fast_downward"] = {c: pair_ratio(rows, c, "fast_downward") for c in columns}
+    result["vs_pyperplan"] = {c: pair_ratio(rows, c, "pyperplan") for c in columns}
     result["ok"] = True
     return result
