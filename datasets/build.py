@@ -13,6 +13,8 @@ Sources (all checked December 2026):
                      in cam03/cam04 are Pose2Sim's own leftovers and are skipped)
   stereodemo==0.7    stereodemo/datasets/oak-d/*_{left,right}.png + stereodemo_calibration.json
                      (MIT)
+  pose2sim==0.10.49  Pose2Sim/Demo_MultiPerson/videos/cam0{1..4}.mp4 + calibration/Calib.qca.txt
+                     (BSD-3-Clause), made into a recording by `hri recording make`'s code
 
 Nothing here runs at import or at test time; tools/setup.sh calls this once.
 """
@@ -35,6 +37,7 @@ CACHE = HERE / ".cache"
 
 POSE2SIM = HERE / "pose2sim_balancing"
 STEREO = HERE / "stereodemo_oakd"
+MULTI = HERE / "pose2sim_multiperson"
 VIEWS = ("cam01", "cam02", "cam03", "cam04")
 # Measured on the wheels' own files: cam01 and cam02 videos are 1080 px wide while the
 # calibration (and the calibration board images cam0N_ext.png) are 1088 wide. Template
@@ -158,6 +161,32 @@ def build_stereodemo(out: Path) -> None:
     (out / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
 
 
+def build_multiperson(out: Path) -> None:
+    """Make Pose2Sim's multi-person demo a recording, as a user would (no reference, no JSON)."""
+    sys.path.insert(0, str(HERE.parent))
+    from perception.recording_make import make_recording
+
+    demo = "Pose2Sim/Demo_MultiPerson/"
+    if out.exists():
+        shutil.rmtree(out)
+    with zipfile.ZipFile(wheel("pose2sim", "0.10.49")) as zf, tempfile.TemporaryDirectory() as tmp:
+        videos = {}
+        for v in VIEWS:
+            videos[v] = Path(tmp) / f"{v}.mp4"
+            extract(zf, f"{demo}videos/{v}.mp4", videos[v])
+        qca = Path(tmp) / "Calib.qca.txt"
+        extract(zf, f"{demo}calibration/Calib.qca.txt", qca)
+        make_recording(videos, qca, out, name="pose2sim_multiperson",
+                       licence="BSD-3-Clause (Pose2Sim, Copyright (c) 2022 perfanalytics), see "
+                               "LICENSE",
+                       source={"videos": f"pose2sim==0.10.49 {demo}videos/",
+                               "calibration": f"pose2sim==0.10.49 {demo}calibration/"
+                                              "Calib.qca.txt (Qualisys QCA, converted)",
+                               "note": "two people walking; no reference skeleton"})
+        lic = next(n for n in zf.namelist() if n.endswith("dist-info/licenses/LICENSE"))
+        extract(zf, lic, out / "LICENSE")
+
+
 def complete(out: Path, needed: tuple[str, ...]) -> bool:
     return all((out / n).exists() for n in needed)
 
@@ -171,6 +200,9 @@ TARGETS = {
     "stereodemo_oakd": (STEREO, build_stereodemo,
                         ("manifest.json", "LICENSE", "stereodemo_calibration.json",
                          "selfie_left.png", "selfie_right.png")),
+    "pose2sim_multiperson": (MULTI, build_multiperson,
+                             ("recording.json", "calibration.toml", "LICENSE",
+                              *(f"videos/{v}.mp4" for v in VIEWS))),
 }
 
 

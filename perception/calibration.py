@@ -7,7 +7,8 @@ OpenCV order (k1, k2, p1, p2[, k3[, k4, k5, k6]]); image size as (width, height)
 lengths in metres.
 
 Loaders: Pose2Sim TOML, OpenCV YAML/XML stereo calibration (`cv2.FileStorage`, keys of
-OpenCV's stereo_calib sample: M1 D1 M2 D2 R T, optional image size) and stereodemo JSON.
+OpenCV's stereo_calib sample: M1 D1 M2 D2 R T, optional image size), stereodemo JSON and
+Qualisys QCA (`perception.qualisys`).
 """
 
 from __future__ import annotations
@@ -27,13 +28,15 @@ from hri.core.errors import InputDataError, choices
 
 FloatArray = NDArray[np.float64]
 
-CalibrationFormat = Literal["pose2sim-toml", "opencv", "stereodemo-json"]
+CalibrationFormat = Literal["pose2sim-toml", "opencv", "stereodemo-json", "qualisys-qca"]
 _SUFFIX_FORMAT: dict[str, CalibrationFormat] = {
     ".toml": "pose2sim-toml",
     ".yml": "opencv",
     ".yaml": "opencv",
     ".xml": "opencv",
     ".json": "stereodemo-json",
+    ".qca.txt": "qualisys-qca",
+    ".qca": "qualisys-qca",
 }
 _ORTHONORMAL_TOL = 1e-6
 
@@ -103,7 +106,8 @@ class CameraModel:
     @property
     def P(self) -> FloatArray:
         """Projection matrix K [R | t] (3, 4), for undistorted pixels."""
-        return self.K @ np.hstack([self.R, self.t[:, None]])
+        P: FloatArray = self.K @ np.hstack([self.R, self.t[:, None]])
+        return P
 
     @property
     def centre_world(self) -> FloatArray:
@@ -459,7 +463,10 @@ def load_calibration(path: str | Path, fmt: CalibrationFormat | None = None) -> 
     """Load a calibration file, choosing the loader from `fmt` or the file suffix."""
     path = Path(path)
     if fmt is None:
-        fmt = _SUFFIX_FORMAT.get(path.suffix.lower())
+        lower = path.name.lower()
+        # The longest matching suffix wins (".qca.txt" before a plain ".txt").
+        fmt = next((f for suffix, f in sorted(_SUFFIX_FORMAT.items(), key=lambda kv: -len(kv[0]))
+                    if lower.endswith(suffix)), None)
         if fmt is None:
             raise InputDataError(f"unknown calibration file type {path.name!r}; accepted "
                                  f"suffixes: {choices(_SUFFIX_FORMAT)}")
@@ -469,6 +476,10 @@ def load_calibration(path: str | Path, fmt: CalibrationFormat | None = None) -> 
         return load_pose2sim_toml(path)
     if fmt == "opencv":
         return load_opencv_stereo(path)
+    if fmt == "qualisys-qca":
+        from perception.qualisys import load_qualisys_qca
+
+        return load_qualisys_qca(path)
     return load_stereodemo_json(path)
 
 

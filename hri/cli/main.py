@@ -25,6 +25,7 @@ COMMANDS: tuple[str, ...] = (
     "hri.cli.node",
     "hri.cli.plan",
     "hri.cli.prove",
+    "hri.cli.recording",
     "hri.cli.replay",
     "hri.cli.run",
     "hri.cli.sim",
