@@ -35,6 +35,8 @@ from hri.pipeline.nodes.perception import PerceptionNode, PerceptionResult, make
 from hri.pipeline.nodes.safety import SafetyNode, safety_params
 from hri.pipeline.nodes.simulation import SimulationNode
 from hri.pipeline.nodes.source import RecordingSource, SourceItem
+from hri.pipeline.people_tally import PeopleTally
+from hri.pipeline.placement import perceive_opening, place_beside_people
 from hri.pipeline.scene import ReferencePerson, place_robot, reference_person, truth_capsules
 from hri.pipeline.summary import Summary, percentiles_ms, quantiles, stage_stats_ms
 from hri.pipeline.timeline import PlayTimeline
@@ -128,6 +130,8 @@ class Scene:
     person: ReferencePerson | None
     timeline: PlayTimeline
     source: RecordingSource
+    placement: str = "reference"
+    """How the base was placed: "reference", "perceived" (no reference) or "fixed"."""
 
     def truth(self, t_s: float) -> HitboxArrays | None:
         """Ground-truth capsules at play time ``t_s``."""
@@ -138,7 +142,11 @@ class Scene:
 
 
 def build_scene(cfg: CellConfig, max_ticks: int | None) -> Scene:
-    """Open the recording, place the robot beside its person, set up the timeline."""
+    """Open the recording, place the robot beside its person, set up the timeline.
+
+    Without a reference skeleton, ``beside-person`` places the arm beside the people the
+    cell's perception sees in the first second (`hri.pipeline.placement`), or refuses.
+    """
     src = RecordingSource(cfg.source.path, views=cfg.perception.views or cfg.source.views,
                           loop=cfg.source.loop, image_scale=cfg.source.image_scale,
                           max_ticks=max_ticks)
@@ -146,9 +154,15 @@ def build_scene(cfg: CellConfig, max_ticks: int | None) -> Scene:
         person: ReferencePerson | None = reference_person(src.recording)
     except HriError:
         person = None  # a recording without reference: no oracle, the arm still runs
-    robot = place_robot(cfg.robot, person)
+    if cfg.robot.placement == "fixed":
+        robot, placement = place_robot(cfg.robot, person), "fixed"
+    elif person is None:
+        robot = place_beside_people(cfg.robot, perceive_opening(cfg), src.recording.info.name)
+        placement = "perceived"
+    else:
+        robot, placement = place_robot(cfg.robot, person), "reference"
     tl = PlayTimeline(src.recording.info.start_s, src.fps, src.frame_count, cfg.source.loop)
-    return Scene(robot, person, tl, src)
+    return Scene(robot, person, tl, src, placement)
 
 
 @dataclass
@@ -248,6 +262,7 @@ def _drive(cfg: CellConfig, scene: Scene, perception: PerceptionNode, safety: Sa
     skeletons = 0
     frames = 0
     ticks = 0
+    people = PeopleTally()
     pace_origin = time.monotonic()
     bar = _progress(progress, src.max_ticks)
 
@@ -286,6 +301,11 @@ def _drive(cfg: CellConfig, scene: Scene, perception: PerceptionNode, safety: Sa
         p0 = time.perf_counter()
         result = perception.step(item)
         skeletons += len(result.skeletons.skeletons) > 0
+        if scene.person is not None:
+            i = min(item.frame.frame_index, scene.person.n_frames - 1)
+            people.add(result.skeletons.skeletons, scene.person.keypoints[i], scene.person.valid)
+        else:
+            people.add(result.skeletons.skeletons)
         wall.detect.append(result.detect_s)
         wall.triangulate.append(result.triangulate_s)
         s0 = time.perf_counter()
@@ -309,7 +329,7 @@ def _drive(cfg: CellConfig, scene: Scene, perception: PerceptionNode, safety: Sa
         frames=frames,
         skeleton_rate_hz=round(skeletons / play_s, 6) if play_s > 0 else 0.0,
         latency_ms=percentiles_ms(list(controller.counters.latency_s)),
-        violations=st.violations,
+        violations=st.violations if scene.person is not None else None,
         min_separation_m=round(st.min_separation_m, 6) if math.isfinite(st.min_separation_m)
         else math.inf,
         task_cycles=sim.task.cycles,
@@ -333,6 +353,9 @@ def _drive(cfg: CellConfig, scene: Scene, perception: PerceptionNode, safety: Sa
             if safety.unmeasured_share else 0.0,
             "closest_when_slowed": dict(controller.counters.closest.most_common()),
         },
+        people=people.as_dict(),
+        robot_base={"placement": scene.placement,
+                    "xyz": [round(float(v), 6) for v in scene.robot.T_world_base[:3, 3]]},
     )
 
 

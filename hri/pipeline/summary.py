@@ -38,7 +38,8 @@ class Summary:
     frames: int
     skeleton_rate_hz: float
     latency_ms: dict[str, float]
-    violations: int
+    violations: int | None
+    """Contacts judged by the ground-truth oracle; None without a reference (nothing judged)."""
     min_separation_m: float
     task_cycles: int
     slowed_s: float
@@ -50,6 +51,10 @@ class Summary:
     faults: dict[str, Any]
     decisions: dict[str, Any] = field(default_factory=dict)
     """Why the arm was slowed: time scale, perceived gap, hitbox speed bounds, closest region."""
+    people: dict[str, Any] = field(default_factory=dict)
+    """Tracked people (`hri.pipeline.people_tally`): tracks_started, max_simultaneous, ..."""
+    robot_base: dict[str, Any] = field(default_factory=dict)
+    """Where the arm stood: placement ("reference", "perceived", "fixed") and xyz [m]."""
     wallclock: dict[str, Any] = field(default_factory=dict)
 
     def deterministic(self) -> dict[str, Any]:
@@ -68,8 +73,12 @@ class Summary:
 
     def text(self) -> str:
         """Return a few human lines for the terminal."""
+        from hri.pipeline.people_tally import PeopleTally
+
         lat = self.latency_ms
         wall = self.wallclock.get("e2e_latency_ms", {})
+        judged = self.violations is not None
+        oracle = self.faults.get("oracle_violations")
         return "\n".join([
             f"frames (perception)   {self.frames}  of {self.source_frames} source frames, "
             f"{self.play_s:.2f} s played",
@@ -77,10 +86,18 @@ class Summary:
             f"latency (play time)   p50 {lat['p50']:.1f} ms  p99 {lat['p99']:.1f} ms",
             f"latency (wall clock)  p50 {wall.get('p50', math.nan):.1f} ms  "
             f"p99 {wall.get('p99', math.nan):.1f} ms (processing + zenoh)",
-            f"min separation        {self.min_separation_m:.3f} m",
+            f"min separation        {self.min_separation_m:.3f} m" if judged else
+            "min separation        not measured (no reference skeleton)",
             f"violations            {self.violations}"
-            + (f"  (separation oracle: {sum(o.values())})"
-               if isinstance(o := self.faults.get("oracle_violations"), dict) else ""),
+            + (f"  (separation oracle: {sum(oracle.values())})" if isinstance(oracle, dict)
+               else "") if judged else
+            "violations            not judged: the recording has no reference skeleton, so "
+            "there is no ground truth",
+            *([f"people                {PeopleTally.text(self.people)}"] if self.people
+              else []),
+            *([f"robot base            {self.robot_base['placement']} at "
+               + ", ".join(f"{v:.2f}" for v in self.robot_base["xyz"]) + " m"]
+              if self.robot_base else []),
             f"task cycles           {self.task_cycles}",
             f"slowed / stopped      {self.slowed_s:.2f} s / {self.stopped_s:.2f} s",
             "watchdog              " + ", ".join(f"{k} {v}" for k, v in self.watchdog.items()
