@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from hri.errors import InputDataError
+from hri.core.errors import InputDataError
 from perception.calibration import CameraModel, FloatArray, Rig
 
 SENSOR_UNITS_PER_PX = 64.0

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from hri.errors import InputDataError, choices
+from hri.core.errors import InputDataError, choices
 from perception.calibration import Rig, load_calibration, save_pose2sim_toml
 from perception.recording import Recording, open_recording
 

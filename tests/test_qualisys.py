@@ -5,7 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hri.errors import InputDataError
+from hri.core.errors import InputDataError
 from perception.calibration import load_calibration, load_pose2sim_toml
 from perception.qualisys import load_qualisys_qca
 

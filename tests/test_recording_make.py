@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from hri.cli.main import main
-from hri.errors import InputDataError
+from hri.core.errors import InputDataError
 from perception.calibration import CameraModel, Rig, load_pose2sim_toml, save_pose2sim_toml
 from perception.recording import open_recording
 from perception.recording_make import make_recording, parse_video_args

@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 from bodies import STANDING
 
-from hri.errors import ConfigError
-from hri.messages import Skeleton3D
+from hri.core.errors import ConfigError
+from hri.core.messages import Skeleton3D
 from hri.pipeline.config import CellConfig, RobotConfig
 from hri.pipeline.people_tally import PeopleTally
 from hri.pipeline.placement import MIN_CLEARANCE_M, OpeningPeople, place_beside_people

@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from hri.messages import Skeleton3D
+from hri.core.messages import Skeleton3D
 
 FloatArray = NDArray[np.float64]
 

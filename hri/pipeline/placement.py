@@ -18,8 +18,8 @@ from numpy.typing import NDArray
 
 from control.robot import Robot
 from control.robots import get_robot
-from hri.errors import ConfigError
-from hri.messages import KEYPOINT_NAMES
+from hri.core.errors import ConfigError
+from hri.core.messages import KEYPOINT_NAMES
 from hri.pipeline.config import CellConfig, RobotConfig
 
 FloatArray = NDArray[np.float64]

@@ -14,7 +14,7 @@ from math import comb, factorial
 
 import numpy as np
 
-from hri.errors import ConfigError
+from hri.core.errors import ConfigError
 
 Towers = list[list[str]]  # bottom block first
 
