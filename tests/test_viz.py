@@ -6,6 +6,7 @@ import os
 from dataclasses import replace
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from hri.pipeline.config import CellConfig
@@ -52,10 +53,49 @@ def test_replay_recording_has_cameras_cell_and_series(tmp_path: Path) -> None:
     # latency is logged once the first perception result is in use
     assert 0 < rows["/series/latency_ms"] < n
     # fed by zenoh: every hitbox set and arm state the nodes published
+    assert rows["/world/people/envelopes"] == summary.frames
+    # in-process, per perception frame: the people at their measured size, 2D limbs
     assert rows["/world/people/hitboxes"] == summary.frames
+    assert rows["/cameras/cam01/limbs"] == summary.frames
     assert rows["/world/arm"] >= n  # one per period (plus the initial state)
     assert rows["/world/heatmap"] >= 1
     assert "/world/people/skeleton" in rows
+    # what is shown first is smaller than what the controller keeps clear of
+    measured, inflated = _radii(path, "/world/people/hitboxes"), _radii(path,
+                                                                          "/world/people/envelopes")
+    assert measured.size and inflated.size
+    assert np.median(measured) < 0.5 * np.median(inflated)
+    assert measured.max() < 0.3  # body dimensions, not uncertainty shells
+
+
+def _radii(path: Path, entity: str) -> np.ndarray:
+    import rerun.chunk as rc
+
+    store = rc.RrdReader(str(path)).stream().collect()
+    out = []
+    for chunk in store.stream().to_chunks():
+        if str(chunk.entity_path) == entity:
+            column = chunk.to_record_batch().column("Capsules3D:radii")
+            out += [np.asarray(v, dtype=np.float64) for v in column.to_pylist() if v]
+    return np.concatenate(out) if out else np.zeros(0)
+
+
+def test_blueprint_hides_the_layers_in_the_way_and_aims_at_the_cell() -> None:
+    from control.robots import get_robot
+    from hri.pipeline.scene import T_yaw
+    from hri.viz.blueprint import HIDDEN_LAYERS, blueprint, cell_eye
+
+    assert set(HIDDEN_LAYERS) == {"world/people/envelopes", "world/heatmap",
+                                  "world/separation"}
+    T = T_yaw(1.0, 2.0, 0.0, 0.7)
+    eye, target = map(np.asarray, cell_eye(T))
+    look = (target - eye) / np.linalg.norm(target - eye)
+    # the base and the space 1.5 m in front of it (where the people are) are both ahead
+    for p in (T[:3, 3], T[:3, 3] + 1.5 * T[:3, 0]):
+        ray = (p - eye) / np.linalg.norm(p - eye)
+        assert ray @ look > 0.8
+    assert eye[2] > target[2] > 0.0
+    blueprint(("cam01",), get_robot("panda").T_world_base)  # builds with rerun's own checks
 
 
 def test_sink_needs_an_output() -> None:

@@ -3,9 +3,13 @@
 Fed by zenoh subscriptions (hitboxes, heat-map, speed commands, arm state — exactly what the
 nodes publish) and, in-process, by the perception node's frames (images and 2D keypoints never
 travel over zenoh) and the simulation's ground truth. Domain code never calls rerun.
-Entity tree: ``world/arm``, ``world/people/hitboxes``, ``world/people/truth``,
-``world/heatmap``, ``world/separation``, ``world/cameras/<view>`` (static calibration),
-``cameras/<view>/image`` and ``/keypoints``, ``series/<name>``. One timeline: ``play`` [s].
+Entity tree: ``world/arm``, ``world/people/skeleton``, ``world/people/hitboxes`` (body-region
+capsules of the perceived people at their measured size), ``world/people/envelopes`` (the
+uncertainty-inflated hitboxes the safety node publishes and the controller uses),
+``world/people/truth``, ``world/heatmap``, ``world/separation``, ``world/cameras/<view>``
+(static calibration), ``cameras/<view>/image``, ``/keypoints`` and ``/limbs``,
+``series/<name>``. One timeline: ``play`` [s]. What is shown first is the blueprint's choice
+(`hri.viz.blueprint`).
 """
 
 from __future__ import annotations
@@ -28,7 +32,7 @@ from numpy.typing import NDArray
 
 from control.arm.kinematics import link_segments
 from control.arm.robot import Robot
-from control.safety.hitboxes import HitboxArrays
+from control.safety.hitboxes import HitboxArrays, HitboxModel
 from control.safety.pairs import pair_geometry
 from hri.core.errors import ConfigError
 from hri.core.messages import ArmState, BodyRegion, HitboxSet, SafetyMap
@@ -44,6 +48,15 @@ from perception.calibration import Rig
 
 FloatArray = NDArray[np.float64]
 TIMELINE = "play"
+
+# People drawn at their measured size: body dimensions only, no uncertainty inflation.
+_MEASURED = HitboxModel(k_sigma=1e-3, velocity_sigma=0.0)
+# One colour per person in the camera overlays (RGB).
+PERSON_COLOURS: tuple[tuple[int, int, int], ...] = (
+    (255, 220, 0), (0, 220, 255), (255, 80, 200), (120, 255, 80), (255, 140, 0))
+ENVELOPE_ALPHA = 50
+"""Opacity (of 255) of the inflated envelopes, so the measured people show through."""
+
 
 
 def _speed_colours(speed: FloatArray, full: float = 1.0) -> NDArray[np.uint8]:
@@ -71,7 +84,7 @@ class RerunSink:
         self.image_every = image_every
         self.views: tuple[str, ...] = rig.names if rig is not None else ()
         self.rec = rr.RecordingStream(application_id, recording_id=recording_id)
-        bp = blueprint(self.views)
+        bp = blueprint(self.views, robot.T_world_base)
         self._server: subprocess.Popen[bytes] | None = None
         if path is not None:
             self.rec.save(path, default_blueprint=bp)
@@ -133,9 +146,10 @@ class RerunSink:
         self.rec.set_time(TIMELINE, duration=max(t_s, 0.0))
 
     def on_hitboxes(self, msg: HitboxSet) -> None:
-        """Log the perceived hitboxes, coloured by body region."""
+        """Log the published (uncertainty-inflated) hitboxes, faded, coloured by body region."""
         self._at(msg.stamp_s)
-        self.rec.log("world/people/hitboxes", self._capsules(HitboxArrays.from_message(msg)))
+        self.rec.log("world/people/envelopes",
+                     self._capsules(HitboxArrays.from_message(msg), alpha=ENVELOPE_ALPHA))
 
     def on_map(self, msg: SafetyMap) -> None:
         """Log the heat-map: voxels where the allowed speed is below 1 m/s, red (0) to green."""
@@ -154,11 +168,15 @@ class RerunSink:
         length, quat = capsule_pose(seg[:, 0], seg[:, 1])
         self.rec.log("world/arm", self.rr.Capsules3D(
             lengths=length, radii=self.robot.radii, translations=seg[:, 0], quaternions=quat,
-            colors=[(200, 200, 210)] * len(length)))
+            colors=[(235, 235, 245)] * len(length)))
 
     # -- in-process hooks (RunSink) ----------------------------------------------------------
     def on_frame(self, item: SourceItem, result: PerceptionResult) -> None:
-        """Each camera image (every ``image_every``-th frame) with its 2D keypoints."""
+        """Each camera image (every ``image_every``-th frame) with its people's 2D keypoints.
+
+        Keypoints and limbs are drawn per person in the person's colour, sized to the image;
+        the perceived people also go to the 3D cell (skeleton lines and measured hitboxes).
+        """
         rr = self.rr
         self._at(item.frame.stamp_s)
         self._frames += 1
@@ -169,14 +187,28 @@ class RerunSink:
             kp = result.keypoints.get(name)
             if kp is None or not kp.n_people:
                 self.rec.log(f"cameras/{name}/keypoints", rr.Clear(recursive=False))
+                self.rec.log(f"cameras/{name}/limbs", rr.Clear(recursive=False))
                 continue
-            pts = kp.keypoints_px.reshape(-1, 2)
-            ok = np.all(np.isfinite(pts), axis=1)
+            size = max(image.shape[:2])
+            pts, colours, strips, strip_colours = _overlay(kp.keypoints_px)
             self.rec.log(f"cameras/{name}/keypoints", rr.Points2D(
-                pts[ok], radii=2.0, colors=[(255, 255, 0)] * int(ok.sum())))
-        for sk in result.skeletons.skeletons:
-            strips = [sk.keypoints[[a, b]] for a, b in TREE_LIMBS if sk.valid[a] and sk.valid[b]]
-            self.rec.log("world/people/skeleton", rr.LineStrips3D(strips, radii=0.01))
+                pts, radii=max(2.0, size / 250), colors=colours))
+            self.rec.log(f"cameras/{name}/limbs", rr.LineStrips2D(
+                strips, radii=max(1.0, size / 500), colors=strip_colours))
+        people = result.skeletons.skeletons
+        strips3 = [sk.keypoints[[a, b]] for sk in people for a, b in TREE_LIMBS
+                   if sk.valid[a] and sk.valid[b]]
+        if not strips3:
+            self.rec.log("world/people/skeleton", rr.Clear(recursive=False))
+            self.rec.log("world/people/hitboxes", rr.Clear(recursive=False))
+            return
+        self.rec.log("world/people/skeleton", rr.LineStrips3D(
+            strips3, radii=0.012, colors=[(255, 255, 255)] * len(strips3)))
+        # Only the body parts perception measured: a missing keypoint's hitbox spans every
+        # place it could be (the envelope layer shows those).
+        self.rec.log("world/people/hitboxes",
+                     self._capsules(_measured_only(_MEASURED.from_skeletons(people,
+                                                                            item.frame.stamp_s))))
 
     def on_control(self, now_s: float, outcome: ControlOutcome) -> None:
         """Speed scaling, latency and watchdog state of one control period."""
@@ -196,7 +228,7 @@ class RerunSink:
         self._at(now_s)
         if truth is None or not len(truth):
             return
-        self.rec.log("world/people/truth", self._capsules(truth, grey=True))
+        self.rec.log("world/people/truth", self._capsules(truth, grey=True, alpha=90))
         if math.isfinite(separation_m):
             self.rec.log("series/separation_m", rr.Scalars(separation_m))
             seg = link_segments(self.robot, np.asarray(state.q))
@@ -207,13 +239,15 @@ class RerunSink:
             self.rec.log("world/separation", rr.LineStrips3D([[a, b]], radii=0.005,
                                                              colors=[(255, 0, 0)]))
 
-    def _capsules(self, hb: HitboxArrays, grey: bool = False) -> Any:
+    def _capsules(self, hb: HitboxArrays, grey: bool = False, alpha: int = 255,
+                  labels: bool = False) -> Any:
         length, quat = capsule_pose(hb.p0, hb.p1)
-        colours = ([(150, 150, 150)] * len(hb) if grey else
-                   [REGION_COLOURS[BodyRegion(int(r))] for r in hb.region])
-        return self.rr.Capsules3D(lengths=length, radii=hb.radius, translations=hb.p0,
-                                  quaternions=quat, colors=colours,
-                                  labels=[BodyRegion(int(r)).name.lower() for r in hb.region])
+        colours = ([(150, 150, 150, alpha)] * len(hb) if grey else
+                   [(*REGION_COLOURS[BodyRegion(int(r))], alpha) for r in hb.region])
+        return self.rr.Capsules3D(
+            lengths=length, radii=hb.radius, translations=hb.p0, quaternions=quat,
+            colors=colours, show_labels=labels,
+            labels=[BodyRegion(int(r)).name.lower() for r in hb.region])
 
     def close(self) -> None:
         """Flush and close the recording (and stop a local server it started)."""
@@ -224,6 +258,32 @@ class RerunSink:
         self.rec.disconnect()
         if self._server is not None:
             _stop_group(self._server)
+
+
+def _measured_only(hb: HitboxArrays) -> HitboxArrays:
+    """Return the hitboxes whose keypoints were measured (``measured``), in order."""
+    m = np.asarray(hb.measured, dtype=bool)
+    return HitboxArrays(hb.p0[m], hb.p1[m], hb.radius[m], hb.region[m], hb.v0[m], hb.v1[m],
+                        hb.speed_sigma[m], hb.measured[m], hb.track_id[m], hb.stamp_s)
+
+
+def _overlay(keypoints_px: FloatArray) -> tuple[FloatArray, list[tuple[int, int, int]],
+                                                list[FloatArray], list[tuple[int, int, int]]]:
+    """Found keypoints and limb segments of each person (P, 18, 2) [px], in person colours."""
+    pts: list[FloatArray] = []
+    colours: list[tuple[int, int, int]] = []
+    strips: list[FloatArray] = []
+    strip_colours: list[tuple[int, int, int]] = []
+    for p, person in enumerate(keypoints_px):
+        colour = PERSON_COLOURS[p % len(PERSON_COLOURS)]
+        found = np.all(np.isfinite(person), axis=1)
+        pts.append(person[found])
+        colours += [colour] * int(found.sum())
+        for a, b in TREE_LIMBS:
+            if found[a] and found[b]:
+                strips.append(person[[a, b]])
+                strip_colours.append(colour)
+    return (np.concatenate(pts) if pts else np.zeros((0, 2)), colours, strips, strip_colours)
 
 
 def _stop_group(proc: subprocess.Popen[bytes]) -> None:
@@ -273,4 +333,4 @@ def entity_rows(path: str | Path) -> dict[str, int]:
     return rows
 
 
-__all__ = ["RerunSink", "entity_rows"]
+__all__ = ["PERSON_COLOURS", "RerunSink", "entity_rows"]
