@@ -12,10 +12,10 @@ import pytest
 from control.planning import parse_domain, solve, validate_plan
 from control.planning.domains import BENCHMARKS
 from control.planning.pddl import parse_problem_text
+from hri.cli.main import main
 from hri.evaluation.bench import fast_downward
 from hri.evaluation.bench import planner as bench
 from hri.evaluation.bench.random_blocks import lah, problem_text, random_state
-from hri.cli.main import main
 
 DOMAIN = BENCHMARKS / "ipc2000-blocks" / "domain.pddl"
 needs_fd = pytest.mark.skipif(fast_downward.locate() is None,

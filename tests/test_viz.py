@@ -81,7 +81,7 @@ def _radii(path: Path, entity: str) -> np.ndarray:
 
 
 def test_blueprint_hides_the_layers_in_the_way_and_aims_at_the_cell() -> None:
-    from control.robots import get_robot
+    from control.arm.robots import get_robot
     from hri.pipeline.scene import T_yaw
     from hri.viz.blueprint import HIDDEN_LAYERS, blueprint, cell_eye
 

@@ -16,8 +16,8 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import NDArray
 
-from control.robot import Robot
-from control.robots import get_robot
+from control.arm.robot import Robot
+from control.arm.robots import get_robot
 from hri.core.errors import ConfigError
 from hri.core.messages import KEYPOINT_NAMES
 from hri.pipeline.config import CellConfig, RobotConfig

@@ -256,7 +256,8 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     if args.random_blocks:
         result["config"]["random_blocks"] = {
             "sizes": args.random_blocks, "seeds": args.random_seeds,
-            "generator": "uniform random initial and goal states (hri.evaluation.bench.random_blocks)"}
+            "generator": "uniform random initial and goal states "
+                         "(hri.evaluation.bench.random_blocks)"}
     return result
 
 
