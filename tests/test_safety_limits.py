@@ -157,9 +157,11 @@ def test_fused_hot_path_equals_reference(seed: int, n: int) -> None:
     ref = hitbox_limits(gap, normal, hb, PARAMS, T_r)
     fast = fast_link_limits(SEG, ROBOT.radii, prepare(hb, PARAMS), T_r, PARAMS.stop_decel)
     assert np.allclose(fast, ref, rtol=1e-9, atol=1e-9)
-    wide = fast_link_limits(SEG, ROBOT.radii, prepare(hb, PARAMS, n_links=7), T_r,
-                            PARAMS.stop_decel)
-    np.testing.assert_array_equal(wide, fast)
+    # One deceleration per link: the reference with the same per-link values.
+    decels = rng.uniform(0.05, 8.0, SEG.shape[0])
+    ref_links = hitbox_limits(gap, normal, hb, PARAMS, T_r, a_s=decels)
+    per_link = fast_link_limits(SEG, ROBOT.radii, prepare(hb, PARAMS), T_r, decels)
+    assert np.allclose(per_link, ref_links, rtol=1e-9, atol=1e-9)
 
 
 @settings(max_examples=60, deadline=None)
@@ -295,15 +297,14 @@ def test_fused_hot_path_equals_reference_on_crossing_points_and_fast_leavers(spe
         np.testing.assert_allclose(fast, ref, rtol=1e-9, atol=1e-9)
 
 
-def test_fused_hot_path_refuses_constants_prepared_for_another_deceleration() -> None:
+def test_fused_hot_path_refuses_bad_shapes_and_decelerations() -> None:
     prep = prepare(boxes([[1.0, 0.0, 0.5]]), PARAMS)
-    with pytest.raises(ConfigError, match="hitboxes were prepared for 3.0 m/s²"):
-        fast_link_limits(SEG, ROBOT.radii, prep, 0.1, 2.0)
-    with pytest.raises(ConfigError, match="7 links but the hitboxes were prepared for 6"):
-        fast_link_limits(SEG, ROBOT.radii, prepare(boxes([[1.0, 0.0, 0.5]]), PARAMS, 6), 0.1,
-                         PARAMS.stop_decel)
-    with pytest.raises(ConfigError, match="n_links must be >= 0, got -1"):
-        prepare(boxes([[1.0, 0.0, 0.5]]), PARAMS, -1)
+    with pytest.raises(ConfigError, match=r"a_s must be one value or one per link \(7,\)"):
+        fast_link_limits(SEG, ROBOT.radii, prep, 0.1, np.ones(6))
+    with pytest.raises(ConfigError, match="all > 0 m/s²"):
+        fast_link_limits(SEG, ROBOT.radii, prep, 0.1, 0.0)
+    with pytest.raises(ConfigError, match=r"link_radii \(n,\), got \(7, 2, 3\) and \(6,\)"):
+        fast_link_limits(SEG, ROBOT.radii[:6], prep, 0.1, 2.0)
 
 
 def test_time_scale_brakes_on_an_undefined_limit_of_a_moving_link() -> None:

@@ -180,16 +180,14 @@ class HriRule(SpeedRule):
         self._prepared_params: SafetyParams | None = None
         self._map: PaddedMap | None = None
 
-    def prepared(self, hb: HitboxArrays, params: SafetyParams, n_links: int = 0
-                 ) -> PreparedHitboxes:
-        """Per-hitbox constants for these hitboxes, parameters and link count.
+    def prepared(self, hb: HitboxArrays, params: SafetyParams) -> PreparedHitboxes:
+        """Per-hitbox constants for these hitboxes and parameters.
 
         Cached by identity: a new perception frame brings new hitboxes.
         """
         prep = self._prepared
-        if (prep is None or prep.source is not hb or self._prepared_params is not params
-                or prep.n_links != n_links):
-            prep = prepare(hb, params, n_links)
+        if prep is None or prep.source is not hb or self._prepared_params is not params:
+            prep = prepare(hb, params)
             self._prepared, self._prepared_params = prep, params
         return prep
 
@@ -205,7 +203,7 @@ class HriRule(SpeedRule):
         if len(scene.hitboxes):
             limits: FloatArray = fast_link_limits(
                 scene.link_segments, scene.link_radii,
-                self.prepared(scene.hitboxes, params, scene.n_links),
+                self.prepared(scene.hitboxes, params),
                 params.reaction_time(scene.age_s),
                 params.stop_decel if scene.link_decel is None else scene.link_decel
             ).min(axis=1)

@@ -7,6 +7,7 @@ the protective separation (`separation.max_link_speed`) under that hitbox's body
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -169,213 +170,204 @@ def hitbox_limits(gap: FloatArray, normal: FloatArray, hb: HitboxArrays, params:
                           a_s=decel)
 
 
-# 0-d array constants: numpy operations take them ~30% faster than Python floats at this size.
-_0, _1, _M1, _M2 = (np.array(x) for x in (0.0, 1.0, -1.0, -2.0))
-_TINY, _TINIER = np.array(1e-18), np.array(1e-200)
-
 NORMAL_MIN_DISTANCE = 1e-6
 """Axis distance [m] below which `fast_link_limits` takes a pair's direction as undefined (the
 reference `pair_geometry` uses 1e-12 with exact vectors): the pair then overlaps deeply and the
 person's full speed is used, which is never less strict."""
-_NORMAL_MIN = np.array(NORMAL_MIN_DISTANCE)
-_ISO_NEAR_DISTANCE, _ISO_NEAR_SPEED, _ISO_FAR_SPEED = (
-    np.array(x) for x in (ISO13855_NEAR_DISTANCE, ISO13855_NEAR_SPEED, ISO13855_FAR_SPEED))
-_KEEP, _SHAVE = np.array(1.0 - ROOT_SHAVE), np.array(ROOT_SHAVE)
+
+# Columns of `PreparedHitboxes.table` (one row per hitbox).
+_P0, _D2, _V0, _V1 = 0, 3, 6, 9
+(_EE, _INV_EE, _P0_D2, _P0_V0, _P0_V1, _D2_V0, _D2_V1, _S01, _SIGMA, _CAP_NEAR, _CAP_FAR,
+ _RADIUS, _CONTACT, _MARGIN, _ACCEL) = range(12, 27)
+_COLUMNS = 27
 
 
 @dataclass(frozen=True, eq=False)
 class PreparedHitboxes:
-    """Per-hitbox constants of `hitbox_limits`, computed once per perception frame.
+    """Per-hitbox constants of `fast_link_limits`, computed once per perception frame.
 
-    The control cycle runs many times per perception frame (1 kHz against 30 Hz); everything
-    here depends only on the hitboxes and the parameters. H hitboxes:
-    source: the hitboxes; a_s: the stopping deceleration [m/s²] the constants were made for;
-    p0, d2: (H, 3) axis start and direction; HT: (3, 4H) [p0ᵀ d2ᵀ v0ᵀ v1ᵀ] (one product
-    with the links gives every dot product of the closest-point problem and of the closing
-    speeds); p0_d2: (H,) p0·d2; ee: (H,) |d2|² (1 for a point); inv_ee: (H,) 1/ee; p0_v,
-    d2_v: (2, H) p0·v and d2·v for the end velocities v0, v1; s01: (H,) fastest end speed;
-    sigma_or_inf: (H,) sigma, +inf where unmeasured; cap_near, cap_far: (H,) the closing-speed
-    cap at near and far gaps (`closing_speed`: the ISO speed, +inf where shown faster);
-    radius, contact, margin: (H,); accel: (H,) a_h [m/s²] (0 where unmeasured: the ISO
-    speed is the cap then); measured: (H,) bool;
-    for the three pieces of S_h stacked (cap, zero, accel), (3, 1, H): beta (0, 0, a_h/2 — 0
-    where unmeasured), and c2 = 1/(2a_s) + β/a_s², four_c2 = 4·c2, inv_2c2 = 1/(2·c2),
-    two_beta_over_as = 2β/a_s.
-    n_links: when > 0, the arrays that meet per-pair arrays are stored broadcast to n_links
-    rows ((n, H), (n, H, 3), (3, n, H)): same-shape numpy operations cost about half as much
-    as broadcasting ones at this size; 0: stored per hitbox only (any link count).
+    The control cycle runs many times per perception frame (100 Hz–1 kHz against 10–30 Hz);
+    these depend only on the hitboxes and the parameters' regions and margin. source: the
+    hitboxes; table: (H, 27), one row per hitbox: p0 (3), d2 = p1 − p0 (3), v0 (3), v1 (3),
+    then ee = |d2|² (1 for a point), 1/ee, p0·d2, p0·v0, p0·v1, d2·v0, d2·v1, the fastest
+    end speed, sigma (+inf where unmeasured), the closing-speed cap at near and far gaps
+    (`closing_speed`: the ISO speed, +inf where shown faster), radius, contact speed, margin
+    (C + Z_d + Z_r + region clearance), a_h (0 where unmeasured: the ISO speed caps it then).
     """
 
     source: HitboxArrays
-    a_s: float
-    p0: FloatArray
-    d2: FloatArray
-    HT: FloatArray
-    p0_d2: FloatArray
-    ee: FloatArray
-    inv_ee: FloatArray
-    p0_v: FloatArray
-    d2_v: FloatArray
-    s01: FloatArray
-    sigma_or_inf: FloatArray
-    cap_near: FloatArray
-    cap_far: FloatArray
-    radius: FloatArray
-    measured: NDArray[np.bool_]
-    contact: FloatArray
-    margin: FloatArray
-    accel: FloatArray
-    beta: FloatArray
-    c2: FloatArray
-    four_c2: FloatArray
-    inv_2c2: FloatArray
-    two_beta_over_as: FloatArray
-    n_links: int = 0
+    table: FloatArray
 
 
-def prepare(hb: HitboxArrays, params: SafetyParams, n_links: int = 0) -> PreparedHitboxes:
-    """Precompute the per-hitbox constants for `fast_link_limits` (see `PreparedHitboxes`).
-
-    n_links: the number of links the constants will meet (0: any).
-    """
-    if n_links < 0:
-        raise ConfigError(f"n_links must be >= 0, got {n_links}")
+def prepare(hb: HitboxArrays, params: SafetyParams) -> PreparedHitboxes:
+    """Precompute the per-hitbox constants for `fast_link_limits` (see `PreparedHitboxes`)."""
     reg = hb.region
     regions = params.regions
-    a_s = float(params.stop_decel)
     d2 = hb.p1 - hb.p0
     ee = np.einsum("hk,hk->h", d2, d2)
     ee_safe = np.where(ee > 1e-18, ee, 1.0)
     measured = np.asarray(hb.measured, dtype=bool)
     s01 = np.maximum(np.linalg.norm(hb.v0, axis=1), np.linalg.norm(hb.v1, axis=1))
     lower = s01 - hb.speed_sigma  # how fast the hitbox is shown to move at least
-    beta = np.zeros((3, 1, len(hb)))
-    beta[2, 0] = np.where(measured, 0.5 * regions.human_accels[reg], 0.0)
-    c2 = beta / (a_s * a_s) + 0.5 / a_s
-    rows = max(n_links, 1)
+    table = np.empty((len(hb), _COLUMNS))
+    table[:, _P0:_P0 + 3] = hb.p0
+    table[:, _D2:_D2 + 3] = d2
+    table[:, _V0:_V0 + 3] = hb.v0
+    table[:, _V1:_V1 + 3] = hb.v1
+    table[:, _EE] = ee_safe
+    table[:, _INV_EE] = 1.0 / ee_safe
+    for col, (x, y) in ((_P0_D2, (hb.p0, d2)), (_P0_V0, (hb.p0, hb.v0)),
+                        (_P0_V1, (hb.p0, hb.v1)), (_D2_V0, (d2, hb.v0)), (_D2_V1, (d2, hb.v1))):
+        table[:, col] = np.einsum("hk,hk->h", x, y)
+    table[:, _S01] = s01
+    table[:, _SIGMA] = np.where(measured, hb.speed_sigma, np.inf)
+    table[:, _CAP_NEAR] = np.where(measured & (lower > ISO13855_NEAR_SPEED), np.inf,
+                                   ISO13855_NEAR_SPEED)
+    table[:, _CAP_FAR] = np.where(measured & (lower > ISO13855_FAR_SPEED), np.inf,
+                                  ISO13855_FAR_SPEED)
+    table[:, _RADIUS] = hb.radius
+    table[:, _CONTACT] = regions.contact_speeds[reg]
+    table[:, _MARGIN] = params.margin + regions.clearances[reg]
+    table[:, _ACCEL] = np.where(measured, regions.human_accels[reg], 0.0)
+    return PreparedHitboxes(source=hb, table=table)
 
-    def wide(x: NDArray[Any], pieces: bool = False) -> NDArray[Any]:
-        shape = ((3, rows, x.shape[-1]) if pieces else
-                 (rows, *x.shape) if n_links else x.shape)
-        return np.ascontiguousarray(np.broadcast_to(x, shape))
 
-    return PreparedHitboxes(
-        source=hb, a_s=a_s, p0=wide(hb.p0), d2=wide(d2),
-        HT=np.ascontiguousarray(np.concatenate([hb.p0, d2, hb.v0, hb.v1], axis=0).T),
-        p0_d2=wide(np.einsum("hk,hk->h", hb.p0, d2)), ee=wide(ee_safe),
-        inv_ee=wide(1.0 / ee_safe),
-        p0_v=wide(np.stack([np.einsum("hk,hk->h", hb.p0, v) for v in (hb.v0, hb.v1)])),
-        d2_v=wide(np.stack([np.einsum("hk,hk->h", d2, v) for v in (hb.v0, hb.v1)])),
-        s01=wide(s01), sigma_or_inf=wide(np.where(measured, hb.speed_sigma, np.inf)),
-        cap_near=wide(np.where(measured & (lower > ISO13855_NEAR_SPEED), np.inf,
-                               ISO13855_NEAR_SPEED)),
-        cap_far=wide(np.where(measured & (lower > ISO13855_FAR_SPEED), np.inf,
-                              ISO13855_FAR_SPEED)),
-        radius=np.asarray(hb.radius, dtype=np.float64),
-        measured=wide(measured), contact=wide(regions.contact_speeds[reg]),
-        margin=wide(params.margin + regions.clearances[reg]), accel=wide(2.0 * beta[2, 0]),
-        beta=beta, c2=c2, four_c2=wide(4.0 * c2, pieces=True), inv_2c2=wide(0.5 / c2, pieces=True),
-        two_beta_over_as=2.0 * beta / a_s, n_links=n_links)
+def _link_limits_kernel(seg: FloatArray, radii: FloatArray, tab: FloatArray, T_r: float,
+                        a_s: FloatArray, out: FloatArray) -> None:  # pragma: no cover - jitted
+    """`fast_link_limits` into out (n, H): seg (n, 2, 3), radii (n,), tab (H, 27), a_s (n,)."""
+    n, h = seg.shape[0], tab.shape[0]
+    near_d, near_v, far_v, shave = (ISO13855_NEAR_DISTANCE, ISO13855_NEAR_SPEED,
+                                    ISO13855_FAR_SPEED, ROOT_SHAVE)
+    for i in range(n):
+        ax, ay, az = seg[i, 0, 0], seg[i, 0, 1], seg[i, 0, 2]
+        dx, dy, dz = seg[i, 1, 0] - ax, seg[i, 1, 1] - ay, seg[i, 1, 2] - az
+        aa = dx * dx + dy * dy + dz * dz
+        ad = ax * dx + ay * dy + az * dz
+        inv_aa = 1.0 / aa if aa > 1e-18 else 0.0  # 0 for a point link: its s is 0
+        inv_as = 1.0 / a_s[i]
+        for j in range(h):
+            px, py, pz = tab[j, _P0], tab[j, _P0 + 1], tab[j, _P0 + 2]
+            ex, ey, ez = tab[j, _D2], tab[j, _D2 + 1], tab[j, _D2 + 2]
+            ee, inv_ee = tab[j, _EE], tab[j, _INV_EE]
+            bb = dx * ex + dy * ey + dz * ez
+            cc = ad - (dx * px + dy * py + dz * pz)  # (a − p0)·d1
+            ff = (ax * ex + ay * ey + az * ez) - tab[j, _P0_D2]  # (a − p0)·d2
+            # The closest points (`geometry.segment_closest_params`' steps).
+            s = min(max((bb * ff - cc * ee) / max(aa * ee - bb * bb, 1e-18), 0.0), 1.0)
+            t = min(max((bb * s + ff) * inv_ee, 0.0), 1.0)
+            s = min(max((bb * t - cc) * inv_aa, 0.0), 1.0)
+            t = min(max((bb * s + ff) * inv_ee, 0.0), 1.0)
+            # The difference as a vector: |diff| from the dot products would lose precision
+            # where the axes nearly meet.
+            qx = (ax - px) + s * dx - t * ex
+            qy = (ay - py) + s * dy - t * ey
+            qz = (az - pz) + s * dz - t * ez
+            dist = math.sqrt(qx * qx + qy * qy + qz * qz)
+            if dist > NORMAL_MIN_DISTANCE:
+                # The closing speed of the faster end: n·v = diff·v / |diff| with diff·v =
+                # (a − p0)·v + s·d1·v − t·d2·v. Its rounding (~1e-15 m²/s) over |diff| stays
+                # below 1e-9 m/s above NORMAL_MIN_DISTANCE; below it the axes (nearly) meet,
+                # there is no direction, and the full end speed is taken.
+                vx, vy, vz = tab[j, _V0], tab[j, _V0 + 1], tab[j, _V0 + 2]
+                n0 = ((ax * vx + ay * vy + az * vz) - tab[j, _P0_V0]
+                      + s * (dx * vx + dy * vy + dz * vz) - t * tab[j, _D2_V0])
+                vx, vy, vz = tab[j, _V1], tab[j, _V1 + 1], tab[j, _V1 + 2]
+                n1 = ((ax * vx + ay * vy + az * vz) - tab[j, _P0_V1]
+                      + s * (dx * vx + dy * vy + dz * vz) - t * tab[j, _D2_V1])
+                v_meas = max(n0, n1) / dist
+            else:
+                v_meas = tab[j, _S01]
+            v_meas += tab[j, _SIGMA]  # + k·sigma; +inf unmeasured: the ISO cap below applies
+            gap = dist - (radii[i] + tab[j, _RADIUS])
+            near = gap <= near_d
+            iso = near_v if near else far_v
+            # `closing_speed`: min(v_meas, cap), the cap the ISO speed unless the hitbox is
+            # measured and shown faster than it (then +inf).
+            v_n = min(v_meas, tab[j, _CAP_NEAR] if near else tab[j, _CAP_FAR])
+            v_cap = max(iso, v_n)
+            # The person may accelerate over T_r and the braking stretch: `contact_link_speed`.
+            contact, a_h = tab[j, _CONTACT], tab[j, _ACCEL]
+            v_c = max(contact - v_cap,
+                      (contact - max(v_n, 0.0) - a_h * T_r) / (1.0 + a_h * inv_as), 0.0)
+            slack = (tab[j, _MARGIN] - gap)
+            # The three pieces of S_h (cap: α = v_cap; zero; accel: α = v_n, β = a_h/2), each
+            # C2·u² + C1·u + C0 ≤ 0 in u = v − v_c ≥ 0 (see `fast_link_limits`); −1 where
+            # infeasible (C0 > 0).
+            r_cap = r_zero = r_acc = -1.0
+            for piece in range(3):
+                beta = 0.5 * a_h if piece == 2 else 0.0
+                va = v_c + (v_cap if piece == 0 else (v_n if piece == 2 else 0.0))
+                c0 = va * T_r + (slack + beta * (T_r * T_r))
+                if c0 > 0.0:
+                    continue
+                c2 = beta * (inv_as * inv_as) + 0.5 * inv_as
+                c1 = va * inv_as + (2.0 * beta * inv_as * T_r + T_r)
+                sq = math.sqrt(max(c1 * c1 - 4.0 * c2 * c0, 0.0))
+                # The larger root, cancellation-free for each sign of C1 (|C1| + sq is 0 only
+                # where C1 = C0 = 0, and then the root is 0).
+                hi = abs(c1) + sq
+                u = c0 * -2.0 / max(hi, 1e-200) if c1 >= 0.0 else hi * (0.5 / c2)
+                # v = v_c + u, a hair inside (v − shave·(1 + v)): rounding never puts S_p(v)
+                # above the gap.
+                v = (u + v_c) * (1.0 - shave) - shave
+                if piece == 0:
+                    r_cap = v
+                elif piece == 1:
+                    r_zero = v
+                else:
+                    r_acc = v
+            out[i, j] = max(max(r_cap, min(r_zero, r_acc)), v_c)
+
+
+_compiled: Any = None
+
+
+def _kernel() -> Any:
+    """Return the compiled kernel (Numba, compiled on first use and cached on disk)."""
+    global _compiled
+    if _compiled is None:
+        try:
+            import numba
+        except ImportError:  # pragma: no cover - numba is a dependency; slow but the same
+            _compiled = _link_limits_kernel
+        else:
+            _compiled = numba.njit(cache=True, nogil=True)(_link_limits_kernel)
+    return _compiled
 
 
 def fast_link_limits(link_segments: FloatArray, link_radii: FloatArray, prep: PreparedHitboxes,
                      T_r: float, a_s: float | FloatArray) -> FloatArray:
     """Return the allowed speed (n, H) [m/s] per link × hitbox (pair geometry + limits fused).
 
-    The mathematics of `pair_geometry` then `hitbox_limits` in few numpy operations (the
-    control cycle's hot path; tests check it against those reference functions):
+    The mathematics of `pair_geometry` then `hitbox_limits`, pair by pair in one compiled loop
+    (the control cycle's hot path; tests check it against those reference functions):
 
-    - the closest-point dot products come from one product of the links' [a; d1] with the
-      hitboxes' [p0 d2]; the closest-point steps are `geometry._params`';
+    - the closest-point steps are `geometry.segment_closest_params`';
     - each piece of S_h (cap, zero, accel: α·T + β·T²) is solved in u = v − v_c ≥ 0, where
       T = T_r + u/a_s and S_p(v) ≤ gap reads C2·u² + C1·u + C0 ≤ 0 with C2 = 1/(2a_s) + β/a_s²,
       C1 = T_r + (v_c + α + 2βT_r)/a_s, C0 = (v_c + α)·T_r + β·T_r² + margin − gap; feasible
-      iff C0 ≤ 0, and then the larger root is ≥ 0; the three pieces are solved stacked;
+      iff C0 ≤ 0, and then the larger root is ≥ 0;
     - max(r_cap, min(r_0, r_1), v_c) with −1 for an infeasible piece equals
       `separation.max_link_speed`'s combination (feasible roots are ≥ −1e-9 > −1, and
       max(·, v_c) distributes over the min);
     - v_c as `closing_model` with T_r and a_s (`separation.contact_link_speed`).
 
-    a_s: the stopping deceleration [m/s²]: the float the hitboxes were prepared for, or one per
-    link (n,) (its constants are then computed here, each cycle).
+    a_s: the stopping deceleration [m/s²], one for every link or one per link (n,).
     """
-    n, H = link_segments.shape[0], prep.HT.shape[1] // 4
-    if prep.n_links not in (0, n):
-        raise ConfigError(f"fast_link_limits: {n} links but the hitboxes were prepared for "
-                          f"{prep.n_links} (prepare them with n_links={n} or 0)")
-    if isinstance(a_s, np.ndarray):
-        if a_s.shape != (n,) or not np.all(a_s > 0.0):
-            raise ConfigError(f"fast_link_limits: per-link a_s must have shape ({n},) and be "
-                              f"> 0 m/s², got shape {a_s.shape}")
-        inv_as: FloatArray | float = (1.0 / a_s)[:, None]
-        c2 = prep.beta * (inv_as * inv_as) + 0.5 * inv_as
-        four_c2, inv_2c2, two_beta_over_as = 4.0 * c2, 0.5 / c2, 2.0 * prep.beta * inv_as
-    else:
-        if a_s != prep.a_s:
-            raise ConfigError(f"fast_link_limits: a_s = {a_s} m/s² but the hitboxes were "
-                              f"prepared for {prep.a_s} m/s² (prepare them with the same "
-                              f"SafetyParams, or pass one a_s per link)")
-        inv_as = 1.0 / a_s
-        four_c2, inv_2c2, two_beta_over_as = prep.four_c2, prep.inv_2c2, prep.two_beta_over_as
-    M = np.empty((2, n, 3))  # link starts a, directions d1
-    M[0] = link_segments[:, 0]
-    np.subtract(link_segments[:, 1], M[0], out=M[1])
-    A, D1 = M
-    G = M.reshape(2 * n, 3) @ prep.HT  # (2n, 4H): rows a, d1 · columns p0, d2, v0, v1
-    ad, aa = np.einsum("knc,nc->kn", M, D1)[:, :, None]  # a·d1, d1·d1: (n, 1)
-    bb = G[n:, H:2 * H]
-    cc = ad - G[n:, :H]  # (a − p0)·d1
-    ff = G[:n, H:2 * H] - prep.p0_d2  # (a − p0)·d2
-    ee = prep.ee
-    aa_ok = aa > 1e-18
-    inv_aa = aa_ok / np.where(aa_ok, aa, 1.0)  # 0 for a point link: its s is 0
-    s = np.minimum(np.maximum((bb * ff - cc * ee) / np.maximum(aa * ee - bb * bb, _TINY), _0),
-                   _1)
-    t = np.minimum(np.maximum((bb * s + ff) * prep.inv_ee, _0), _1)
-    s = np.minimum(np.maximum((bb * t - cc) * inv_aa, _0), _1)
-    t = np.minimum(np.maximum((bb * s + ff) * prep.inv_ee, _0), _1)
-    # The closest-point difference as a vector: |diff| from the dot products would lose
-    # precision where axes nearly meet.
-    diff = (A[:, None] - prep.p0) + s[..., None] * D1[:, None] - t[..., None] * prep.d2
-    dist = np.sqrt(np.einsum("nhk,nhk->nh", diff, diff))
-    has_n = dist > _NORMAL_MIN
-    # Closing speed towards the link, the larger of the two ends: n·v = diff·v / |diff|
-    # (|diff| > 0 scales both alike), with diff·v = (a − p0)·v + s·d1·v − t·d2·v from the dot
-    # products. Their rounding (~1e-15 m²/s) divided by |diff| stays below 1e-9 m/s above
-    # NORMAL_MIN_DISTANCE; below it the axes (nearly) meet, there is no direction, and the full
-    # end speed is taken, as the reference does where |diff| is 0.
-    nv = ((G[:n, 2 * H:].reshape(n, 2, H) - prep.p0_v) + s[:, None] * G[n:, 2 * H:].reshape(
-        n, 2, H) - t[:, None] * prep.d2_v).max(axis=1)
-    # + k·sigma, or +inf for an unmeasured hitbox (its cap below is then the ISO speed)
-    v_meas = np.where(has_n, nv / np.maximum(dist, _NORMAL_MIN), prep.s01) + prep.sigma_or_inf
-    gap = dist - (link_radii[:, None] + prep.radius)
-    near = gap <= _ISO_NEAR_DISTANCE
-    iso = np.where(near, _ISO_NEAR_SPEED, _ISO_FAR_SPEED)
-    # `closing_speed` in one step: min(v_meas, cap), cap = the ISO speed unless the hitbox is
-    # measured and shown faster than it (fastest end speed − k·sigma > ISO), then +inf
-    v_n = np.minimum(v_meas, np.where(near, prep.cap_near, prep.cap_far))
-    v_cap = np.maximum(iso, v_n)
-    # The person may accelerate for T_r and the braking stretch: `contact_link_speed`.
-    v_c = np.maximum(np.maximum(prep.contact - v_cap,
-                                (prep.contact - np.maximum(v_n, _0) - prep.accel * T_r)
-                                / (_1 + prep.accel * inv_as)), _0)
-    va = np.empty((3, n, H))  # v_c + α for the pieces (cap: v_cap; 0; v_n)
-    np.add(v_c, v_cap, out=va[0])
-    va[1] = v_c
-    np.add(v_c, v_n, out=va[2])
-    c1 = va * inv_as + (two_beta_over_as * T_r + T_r)
-    c0 = va * T_r + ((prep.margin - gap) + prep.beta * (T_r * T_r))
-    sq = np.sqrt(np.maximum(c1 * c1 - four_c2 * c0, _0))
-    # The larger root in its cancellation-free form for each sign of C1 (|C1| + sq has no
-    # cancellation; it is 0 only where C1 = C0 = 0, and then the root is 0).
-    hi = np.abs(c1) + sq
-    u = np.where(c1 >= _0, c0 * _M2 / np.maximum(hi, _TINIER), hi * inv_2c2)
-    # v = v_c + u ≥ 0, stepped a hair inside (v − shave·(1 + v)) so that rounding never puts
-    # S_p(v) above the gap.
-    v = (u + v_c) * _KEEP - _SHAVE
-    r = np.where(c0 <= _0, v, _M1)
-    result: FloatArray = np.maximum(np.maximum(r[0], np.minimum(r[1], r[2])), v_c)
-    return result
+    seg = np.ascontiguousarray(link_segments, dtype=np.float64)
+    n = seg.shape[0]
+    if seg.shape != (n, 2, 3) or np.shape(link_radii) != (n,):
+        raise ConfigError(f"fast_link_limits: link_segments must have shape (n, 2, 3) and "
+                          f"link_radii (n,), got {seg.shape} and {np.shape(link_radii)}")
+    decel = np.ascontiguousarray(np.broadcast_to(np.asarray(a_s, dtype=np.float64), (n,))) \
+        if np.ndim(a_s) == 0 else np.ascontiguousarray(a_s, dtype=np.float64)
+    if decel.shape != (n,) or not np.all(decel > 0.0):
+        raise ConfigError(f"fast_link_limits: a_s must be one value or one per link ({n},), "
+                          f"all > 0 m/s², got {np.asarray(a_s).tolist()}")
+    out = np.empty((n, prep.table.shape[0]))
+    _kernel()(seg, np.ascontiguousarray(link_radii, dtype=np.float64), prep.table, float(T_r),
+              decel, out)
+    return out
 
 
 def required_separation(link_segments: FloatArray, link_radii: FloatArray,
