@@ -139,7 +139,7 @@ def test_velocity_sigma_reaches_the_hitboxes_speed_bound() -> None:
     from hri.pipeline.nodes.safety import SafetyNode, safety_params
 
     cfg = from_mapping({"safety": {"velocity_sigma": 0.45}})
-    node = SafetyNode(cfg.safety, safety_params(cfg.safety, 0.01), get_robot("panda"))
+    node = SafetyNode(cfg.safety, safety_params(cfg.safety, cfg.controller), get_robot("panda"))
     person = Skeleton3D(track_id=1, stamp_s=0.0, frame_index=0,
                         keypoints=np.tile([2.0, 0.0, 1.0], (18, 1)),
                         covariance=np.tile(np.eye(3) * 1e-4, (18, 1, 1)),

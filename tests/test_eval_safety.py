@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from control.safety.decider import Decided
 from control.safety.human_aware import PathState
 from hri.cli.main import main
 from hri.core.errors import ConfigError
@@ -106,8 +107,10 @@ def test_on_decision_sees_every_rule_decision_and_the_stops_it_causes() -> None:
 
     seen: list[tuple[float, float, bool]] = []
 
-    def observe(scene, decels, decision, decider) -> None:  # type: ignore[no-untyped-def]
-        assert decels.shape == (scene.n_links,) and np.all(decels > 0.0)
+    def observe(decided: Decided) -> None:
+        scene, decision = decided.scene, decided.decision
+        assert scene.link_decel is not None and scene.link_decel.shape == (scene.n_links,)
+        assert np.all(scene.link_decel > 0.0)
         seen.append((scene.now_s, decision.time_scale, decision.brake))
 
     cfg = RunConfig()

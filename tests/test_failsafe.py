@@ -14,12 +14,13 @@ import cv2
 import numpy as np
 import pytest
 
+from control.arm.robot import Robot
 from control.arm.robots import get_robot
 from control.safety.hitboxes import HitboxModel
 from hri.core.messages import ArmState, Skeleton3D, SkeletonSet
-from hri.pipeline.config import CellConfig, SafetyConfig
+from hri.pipeline.config import CellConfig, ControllerConfig, SafetyConfig
 from hri.pipeline.faults import LinkFaults
-from hri.pipeline.nodes.controller import ControllerNode
+from hri.pipeline.nodes.controller import ControllerNode, task_path
 from hri.pipeline.nodes.safety import safety_params
 from hri.pipeline.nodes.source import CameraSource
 from hri.pipeline.replay import Cell, run_replay
@@ -82,10 +83,18 @@ def test_close_cell_hri_keeps_separation_at_true_speeds() -> None:
     assert guarded.stopped_s > 0.0
 
 
+def _controller_node(robot: Robot, cfg: SafetyConfig, **kw: Any) -> ControllerNode:
+    """A controller whose arm sweeps between two poses (the decider needs the task)."""
+    q = np.array([0.0, -0.3, 0.0, -2.2, 0.0, 1.9, 0.8])
+    sweep = np.stack([q, q + np.array([0.4, 0.2, 0.0, 0.2, 0.0, 0.0, 0.0])])
+    return ControllerNode(robot, cfg, safety_params(cfg, ControllerConfig()),
+                          path=task_path(robot, sweep, ControllerConfig()), **kw)
+
+
 def _controller(watch: tuple[str, ...] = ()) -> tuple[ControllerNode, Skeleton3D]:
     robot = get_robot("panda")
     cfg = SafetyConfig()
-    ctl = ControllerNode(robot, cfg, safety_params(cfg, 0.01), watch=watch)
+    ctl = _controller_node(robot, cfg, watch=watch)
     q = np.array([0.0, -0.3, 0.0, -2.2, 0.0, 1.9, 0.8])
     ctl.offer_arm_state(ArmState(stamp_s=0.0, q=q, qd=np.zeros(7)))
     kp = np.tile([2.5, 0.0, 1.0], (18, 1)) + np.random.default_rng(0).normal(0, 0.1, (18, 3))
@@ -125,7 +134,7 @@ def test_perception_that_stops_arriving_brakes_after_the_age_limit() -> None:
 def test_no_arm_state_or_no_perception_yet_means_brake() -> None:
     robot = get_robot("panda")
     cfg = SafetyConfig()
-    ctl = ControllerNode(robot, cfg, safety_params(cfg, 0.01), watch=())
+    ctl = _controller_node(robot, cfg, watch=())
     assert ctl.step(0.0).watchdog == "no_arm_state"
     ctl.offer_arm_state(ArmState(stamp_s=0.0, q=np.zeros(7), qd=np.zeros(7)))
     out = ctl.step(0.01)
@@ -136,7 +145,7 @@ def test_lost_liveliness_brakes_within_one_cycle() -> None:
     with Cell.loopback("failsafe", names=("perception", "safety", "controller")) as cell:
         robot = get_robot("panda")
         cfg = SafetyConfig()
-        ctl = ControllerNode(robot, cfg, safety_params(cfg, 0.01), cell.nodes["controller"])
+        ctl = _controller_node(robot, cfg, node=cell.nodes["controller"])
         try:
             assert ctl.wait_health("perception", True, 5.0)
             assert ctl.wait_health("safety", True, 5.0)

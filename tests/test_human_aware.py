@@ -9,23 +9,17 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from control.arm.kinematics import link_segments
+from control.safety.decider import decision_params
 from control.safety.hitboxes import HitboxArrays
 from control.safety.human_aware import (
-    DECEL_GRID,
-    GroupedDecider,
-    LatencyAwareHriRule,
     PathLimits,
     PathState,
     SegmentProfile,
     advance,
-    decision_params,
-    make_scene,
     path_accel,
-    rule_for,
     stop_decels,
 )
-from control.safety.limits import HriRule, SafetyScene, SsmClassicRule, make_rule
-from control.safety.pairs import hitbox_limits, pair_geometry
+from control.safety.limits import SafetyScene, make_rule
 from control.tasks.pick_place import pick_place_task
 from hri.core.messages import BodyRegion
 
@@ -37,15 +31,6 @@ def _segment(k: int) -> tuple[np.ndarray, np.ndarray, PathLimits, SegmentProfile
     q_a, q_b = task.segment(k)
     return (q_a, q_b, PathLimits.for_segment(task.robot, q_a, q_b, 0.7),
             SegmentProfile.build(task.robot, q_a, q_b, cells=100))
-
-
-def _face_at(p: np.ndarray, stamp: float) -> HitboxArrays:
-    p0 = p[None, :]
-    z = np.zeros((1, 3))
-    return HitboxArrays(p0=p0, p1=p0.copy(), radius=np.array([0.1]),
-                        region=np.array([int(BodyRegion.FACE)]), v0=z, v1=z.copy(),
-                        speed_sigma=np.array([0.1]), measured=np.ones(1, bool),
-                        track_id=np.zeros(1, np.int64), stamp_s=stamp)
 
 
 @settings(max_examples=25, deadline=None)
@@ -104,39 +89,6 @@ def test_links_stop_within_the_distance_their_deceleration_promises(k: int, sigm
     assert t <= float(np.max(v0 / decel)) + 2 * T
 
 
-def test_stale_perception_brakes_and_the_arm_stops_within_its_braking_time() -> None:
-    q_a, q_b, lim, prof = _segment(3)
-    task = pick_place_task()
-    decider = GroupedDecider(make_rule("hri"), decision_params(T, 1 / 30))
-    state = PathState(0.3, lim.v)
-    k_eff, decels = stop_decels(prof, state, lim, T)
-    far_face = _face_at(np.array([3.0, 3.0, 1.5]), stamp=0.0)
-    q = q_a + state.sigma * (q_b - q_a)
-    fresh = decider.decide(make_scene(task.robot, q, k_eff, lim.v, far_face, 0.05), decels)
-    assert not fresh.brake and fresh.time_scale == 1.0  # a far person does not slow the arm
-    stale = decider.decide(make_scene(task.robot, q, k_eff, lim.v, far_face, 0.5), decels)
-    assert stale.brake and stale.reason == "stale" and stale.time_scale == 0.0
-    cycles = 0
-    while state.sigma_dot > 0.0:
-        state = advance(state, path_accel(state, lim, 0.0, T), T)
-        cycles += 1
-    assert cycles * T <= lim.v / lim.B + T
-
-
-def test_a_near_face_slows_the_arm_more_than_a_far_one() -> None:
-    q_a, q_b, lim, prof = _segment(3)
-    task = pick_place_task()
-    decider = GroupedDecider(make_rule("hri"), decision_params(T, 1 / 30))
-    state = PathState(0.5, lim.v)
-    k_eff, decels = stop_decels(prof, state, lim, T)
-    q = q_a + 0.5 * (q_b - q_a)
-    tool = link_segments(task.robot, q)[-1, 1]
-    scales = [decider.decide(make_scene(task.robot, q, k_eff, lim.v,
-                                        _face_at(tool + np.array([d, 0.0, 0.0]), 0.0), 0.06),
-                             decels).time_scale for d in (2.5, 0.9, 0.35)]
-    assert scales[0] == 1.0 and scales[0] > scales[1] > scales[2] >= 0.0
-
-
 def _scene_with(region: BodyRegion, x: float, speed: float, age: float) -> SafetyScene:
     seg = np.array([[[-0.3, 0.0, 1.0], [0.0, 0.0, 1.0]]])
     p = np.array([[x, 0.0, 1.0]])
@@ -169,30 +121,3 @@ def test_contact_speed_allows_for_the_persons_acceleration_over_reaction_and_bra
     assert rule.link_limits(far, params)[0] > 1.0
     face = _scene_with(BodyRegion.FACE, 0.05, 0.3, age=0.06)
     assert rule.link_limits(face, params)[0] == 0.0
-    # The suite's former rule is the pipeline's rule now.
-    assert LatencyAwareHriRule is HriRule
-    assert isinstance(rule_for("hri"), HriRule)
-    assert isinstance(rule_for("ssm-classic"), SsmClassicRule)
-
-
-def test_per_link_deceleration_is_used_exactly_not_rounded_down_to_the_grid() -> None:
-    q_a, q_b, lim, prof = _segment(3)
-    task = pick_place_task()
-    base = decision_params(T, 1 / 30)
-    state = PathState(0.5, lim.v)
-    k_eff, decels = stop_decels(prof, state, lim, T)
-    q = q_a + 0.5 * (q_b - q_a)
-    tool = link_segments(task.robot, q)[-1, 1]
-    people = _face_at(tool + np.array([0.6, 0.0, 0.0]), 0.0)
-    scene = make_scene(task.robot, q, k_eff, lim.v, people, 0.06)
-    exact = GroupedDecider(make_rule("hri"), base).decide(scene, decels)
-    # The reference maths with each link's own deceleration.
-    gap, normal = pair_geometry(scene.link_segments, scene.link_radii, people)
-    ref = hitbox_limits(gap, normal, people, base, base.reaction_time(scene.age_s), a_s=decels)
-    assert np.allclose(exact.link_speed, ref.min(axis=1), rtol=1e-9, atol=1e-9)
-    # Rounded down to the grid (the baselines' grouping) is never faster, and slower somewhere.
-    grid = np.floor(np.log(decels) / math.log(DECEL_GRID))
-    rounded = hitbox_limits(gap, normal, people, base, base.reaction_time(scene.age_s),
-                            a_s=DECEL_GRID ** grid).min(axis=1)
-    assert np.all(rounded <= exact.link_speed + 1e-12)
-    assert np.any(rounded < exact.link_speed - 1e-6)

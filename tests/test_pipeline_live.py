@@ -12,9 +12,9 @@ import pytest
 from control.arm.robots import get_robot
 from control.safety.hitboxes import HitboxModel
 from hri.core.messages import ArmState, Skeleton3D
-from hri.pipeline.config import CellConfig, PerceptionConfig, SafetyConfig
+from hri.pipeline.config import CellConfig, ControllerConfig, PerceptionConfig, SafetyConfig
 from hri.pipeline.live import PaceStats, PlayClock, paced_recording, run_periodic
-from hri.pipeline.nodes.controller import ControllerNode
+from hri.pipeline.nodes.controller import ControllerNode, task_path
 from hri.pipeline.nodes.perception import run_options
 from hri.pipeline.nodes.safety import safety_params
 from hri.pipeline.replay import build_scene
@@ -101,8 +101,11 @@ def _person(stamp: float) -> Skeleton3D:
 def test_live_controller_keeps_a_bounded_window_of_its_statistics(history: int | None) -> None:
     robot = get_robot("panda")
     cfg = SafetyConfig()
-    ctl = ControllerNode(robot, cfg, safety_params(cfg, 0.01), watch=(), history=history)
     q = np.array([0.0, -0.3, 0.0, -2.2, 0.0, 1.9, 0.8])
+    sweep = np.stack([q, q + np.array([0.4, 0.2, 0.0, 0.2, 0.0, 0.0, 0.0])])
+    ctl = ControllerNode(robot, cfg, safety_params(cfg, ControllerConfig()),
+                         path=task_path(robot, sweep, ControllerConfig()), watch=(),
+                         history=history)
     ctl.offer_arm_state(ArmState(stamp_s=0.0, q=q, qd=np.zeros(7)))
     n = 12
     for k in range(n):
@@ -143,7 +146,7 @@ def test_hitboxes_go_out_before_the_heat_map_is_built() -> None:
             return super().heatmap(hb)
 
     cfg = SafetyConfig()
-    node = Watched(cfg, safety_params(cfg, 0.01), get_robot("panda"))
+    node = Watched(cfg, safety_params(cfg, ControllerConfig()), get_robot("panda"))
     node.on_processed = lambda _stamp: events.append("hitboxes")
     for k in range(cfg.map_every + 1):
         _, heat = node.process(SkeletonSet(stamp_s=1.0 + k, frame_index=k,

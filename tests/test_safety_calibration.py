@@ -130,7 +130,7 @@ def test_the_safety_node_applies_the_committed_profiles_calibration() -> None:
     cfg = from_mapping({"safety": {"keypoint_hold": False}})
     assert cfg.safety.uncertainty == "profile"
     prof = load_profile(cfg.safety.profile)
-    node = SafetyNode(cfg.safety, safety_params(cfg.safety, 0.01), get_robot("panda"))
+    node = SafetyNode(cfg.safety, safety_params(cfg.safety, cfg.controller), get_robot("panda"))
     std_p, std_v = np.full(18, 0.03), np.full(18, 0.5)
     sk = _skeleton(std_p, std_v)
     sk = dataclasses.replace(sk, keypoints=sk.keypoints + [1.5, 0.0, 0.0])

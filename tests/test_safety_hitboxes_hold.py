@@ -161,7 +161,7 @@ def test_the_pipelines_safety_node_holds_lost_keypoints_as_the_suite_does(hold: 
     cfg = from_mapping({"safety": {"keypoint_hold": hold, "velocity_sigma": 0.3,
                                    "uncertainty": "reported"}})
     assert cfg.safety.keypoint_hold is hold
-    node = SafetyNode(cfg.safety, safety_params(cfg.safety, 0.01), get_robot("panda"))
+    node = SafetyNode(cfg.safety, safety_params(cfg.safety, cfg.controller), get_robot("panda"))
     vel = np.zeros((18, 3))
     valid = np.ones(18, bool)
     lost = valid.copy()

@@ -15,9 +15,9 @@ from control.safety.hitboxes import HitboxModel
 from hri.core.errors import ConfigError
 from hri.core.messages import ArmState, Skeleton3D
 from hri.pipeline import window as window_module
-from hri.pipeline.config import SafetyConfig
+from hri.pipeline.config import ControllerConfig, SafetyConfig
 from hri.pipeline.nodes import controller as controller_module
-from hri.pipeline.nodes.controller import ControllerNode
+from hri.pipeline.nodes.controller import ControllerNode, task_path
 from hri.pipeline.nodes.safety import safety_params
 from hri.pipeline.window import SampleWindow
 
@@ -89,8 +89,11 @@ def test_the_live_controllers_series_do_not_grow_while_their_window_fills() -> N
     robot = get_robot("panda")
     cfg = SafetyConfig()
     history = 800
-    ctl = ControllerNode(robot, cfg, safety_params(cfg, 0.01), watch=(), history=history)
     q = np.array([0.0, -0.3, 0.0, -2.2, 0.0, 1.9, 0.8])
+    sweep = np.stack([q, q + np.array([0.4, 0.2, 0.0, 0.2, 0.0, 0.0, 0.0])])
+    ctl = ControllerNode(robot, cfg, safety_params(cfg, ControllerConfig()),
+                         path=task_path(robot, sweep, ControllerConfig()), watch=(),
+                         history=history)
     ctl.offer_arm_state(ArmState(stamp_s=0.0, q=q, qd=np.zeros(7)))
     hb = HitboxModel().from_skeletons([_person(1.0)], 1.0).to_message()
     ctl.offer_hitboxes(hb)
@@ -126,7 +129,8 @@ def test_the_live_safety_nodes_series_do_not_grow_while_their_window_fills() -> 
 
     cfg = SafetyConfig(map_every=10_000)  # no heat-map in the loop: only the series
     history = 300
-    node = SafetyNode(cfg, safety_params(cfg, 0.01), get_robot("panda"), history=history)
+    node = SafetyNode(cfg, safety_params(cfg, ControllerConfig()), get_robot("panda"),
+                      history=history)
     node.process(SkeletonSet(stamp_s=1.0, frame_index=0, skeletons=(_person(1.0),), seq=0))
     tracemalloc.start()
     try:

@@ -387,7 +387,7 @@ def in_process_arm(args: argparse.Namespace) -> int:
     from hri.core.messages import ArmState
     from hri.pipeline import live
     from hri.pipeline.config import CellConfig, load_cell_config
-    from hri.pipeline.nodes.controller import ControllerNode
+    from hri.pipeline.nodes.controller import ControllerNode, task_path
     from hri.pipeline.nodes.safety import safety_params
     from hri.pipeline.nodes.simulation import SimulationNode
     from hri.pipeline.replay import build_scene
@@ -402,8 +402,9 @@ def in_process_arm(args: argparse.Namespace) -> int:
     perception_s = cfg.perception.every / tl.fps
     step: Any
     if args.node == "controller":
-        ctl = ControllerNode(scene.robot, cfg.safety, safety_params(cfg.safety, T), None,
-                             task_waypoints=task.waypoints, history=live.HISTORY)
+        ctl = ControllerNode(scene.robot, cfg.safety, safety_params(cfg.safety, cfg.controller),
+                             None, path=task_path(scene.robot, task.waypoints, cfg.controller),
+                             history=live.HISTORY)
         next_hb = [tl.start_s]
 
         def step(k: int) -> None:

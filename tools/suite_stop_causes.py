@@ -25,9 +25,9 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from control.safety.human_aware import GroupedDecider  # noqa: E402
-from control.safety.limits import HriRule, SafetyScene, SpeedDecision  # noqa: E402
-from control.safety.pairs import fast_link_limits  # noqa: E402
+from control.safety.decider import Decided, decision_params  # noqa: E402
+from control.safety.limits import HriRule, SafetyScene, make_rule  # noqa: E402
+from control.safety.pairs import SafetyParams, fast_link_limits  # noqa: E402
 from hri.core.messages import BodyRegion  # noqa: E402
 from hri.evaluation.scenarios.evaluate import named_profile  # noqa: E402
 from hri.evaluation.scenarios.perception_model import PerceptionParams  # noqa: E402
@@ -36,14 +36,12 @@ from hri.evaluation.scenarios.suite import RunConfig, make_specs, run_scenario  
 FloatArray = np.ndarray
 
 
-def binding_pair(scene: SafetyScene, decels: FloatArray, decider: GroupedDecider) -> str:
+def binding_pair(scene: SafetyScene, rule: HriRule, params: SafetyParams) -> str:
     """Region and measured flag of the hitbox whose pair limits the time scale most."""
-    rule = decider.rule
-    assert isinstance(rule, HriRule)
-    params = decider.base
+    assert scene.link_decel is not None  # the decider's scenes carry the links' decelerations
     lim = fast_link_limits(scene.link_segments, scene.link_radii,
-                           rule.prepared(scene.hitboxes, params, scene.n_links),
-                           params.reaction_time(scene.age_s), decels)
+                           rule.prepared(scene.hitboxes, params),
+                           params.reaction_time(scene.age_s), scene.link_decel)
     ratio = lim / np.maximum(scene.link_speed_nominal[:, None], 1e-12)
     _, j = np.unravel_index(int(np.argmin(ratio)), ratio.shape)
     region = BodyRegion(int(scene.hitboxes.region[j])).name
@@ -66,20 +64,24 @@ def main(argv: list[str] | None = None) -> int:
         lambda: collections.defaultdict(collections.Counter))
     cycles: dict[str, dict[str, float]] = collections.defaultdict(
         lambda: collections.defaultdict(float))
+    # The suite's parameters (`suite.run_scenario`) and a rule to recompute the pair limits.
+    params = decision_params(cfg.control_period_s, cfg.decision_period_s)
+    rule = make_rule("hri")
+    assert isinstance(rule, HriRule)
     for spec in make_specs(args.suite, args.scenarios, args.seed, args.duration):
         kind = "+".join(spec.kinds)
         for c in controllers:
             tally = counts[c][kind]
 
-            def observe(scene: SafetyScene, decels: FloatArray, d: SpeedDecision,
-                        decider: GroupedDecider, tally: collections.Counter[str] = tally
-                        ) -> None:
+            def observe(decided: Decided, tally: collections.Counter[str] = tally,
+                        hri: bool = c == "hri") -> None:
+                d, scene = decided.decision, decided.scene
                 if d.brake:
                     tally[f"brake:{d.reason}"] += 1
                 elif d.time_scale >= 1.0:
                     tally["ok"] += 1
-                elif isinstance(decider.rule, HriRule) and len(scene.hitboxes):
-                    tally[f"{d.reason}:{binding_pair(scene, decels, decider)}"] += 1
+                elif hri and len(scene.hitboxes):
+                    tally[f"{d.reason}:{binding_pair(scene, rule, params)}"] += 1
                 else:
                     tally[d.reason] += 1
 

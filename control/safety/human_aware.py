@@ -7,28 +7,24 @@ synchronised` argues the same homogeneity): the seed's time-triggered controller
 (`control.motion.joint.joint_accel`, max-admissible guard, DESIGN.md §2) runs on σ every control
 cycle, so every joint can still stop within its cycle, and the path is kept whatever the timing.
 
-Time scaling: at the perception rate a speed rule (`control.safety.limits`) sees the link
-capsules, their speeds at nominal timing (cruise σ̇ = v_σ) and the perceived hitboxes, and
-returns s ∈ [0, 1]; the controller's speed cap becomes s·v_σ (a faster arm brakes at B_σ, a
-slower one may accelerate under the guard). Stale or invalid perception gives s = 0: brake.
-Between decisions the cap holds, so the rules get T_r = perception age + decision hold +
-control period (`decision_params`).
+Time scaling: a speed rule (`control.safety.decider`) sees the link capsules, their speeds at
+nominal timing (cruise σ̇ = v_σ) and the perceived hitboxes, and returns s ∈ [0, 1]; the
+controller's speed cap becomes s·v_σ (a faster arm brakes at B_σ, a slower one may accelerate
+under the guard). Stale or invalid perception gives s = 0: brake. Between decisions the cap
+holds, so the rules get T_r = perception age + decision hold + control period
+(`decider.decision_params`).
 
 Stopping performance per link: braking σ at B_σ moves link i's fastest point by at most
 k_max,i·σ̇²/(2B_σ) in time σ̇/B_σ, where k_i = |∂p_i/∂σ| (m per unit σ, largest over the stopping
 stretch). With k_eff = max(k_now, k_max/2) the link's nominal speed k_eff·σ̇ and deceleration
 a_i = B_σ·k_eff²/k_max make the rules' S_s = v²/(2a_i) equal that distance and their stopping
-time v/a_i ≥ σ̇/B_σ: conservative for every link (`stop_decels`). The ``hri`` rule takes one
-deceleration per link (`SafetyScene.link_decel`); the baselines take one, so for them links are
-grouped on a geometric grid of decelerations (rounded down) and each group is decided with its
-own `SafetyParams`.
+time v/a_i ≥ σ̇/B_σ: conservative for every link (`stop_decels`). `control.safety.decider`
+turns these into the speed decision, for the scenario suite and the deployed controller alike.
 """
 
 from __future__ import annotations
 
-import dataclasses
-import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
@@ -36,25 +32,10 @@ from numpy.typing import NDArray
 from control.arm.kinematics import link_segments
 from control.arm.robot import Robot
 from control.motion.joint import JointLimits, brake_accel, joint_accel
-from control.safety.hitboxes import HitboxArrays
-from control.safety.limits import (
-    DecisionReason,
-    HriRule,
-    SafetyScene,
-    SpeedDecision,
-    SpeedRule,
-    decide,
-    link_speeds,
-    make_rule,
-    time_scale,
-)
-from control.safety.pairs import SafetyParams
-from hri.core.errors import ConfigError
+from control.safety.limits import link_speeds
 
 FloatArray = NDArray[np.float64]
 
-DECEL_GRID = 2.0
-"""Ratio between neighbouring per-link deceleration groups (each rounded down to the grid)."""
 MIN_DECEL = 1e-3
 """Floor [m/s²] for a link that hardly moves along the segment (its speed is ~0 anyway)."""
 
@@ -171,77 +152,3 @@ def stop_decels(profile: SegmentProfile, state: PathState, limits: PathLimits, T
     k_eff = np.maximum(k_now, 0.5 * k_max)
     decel = np.maximum(limits.B * k_eff * k_eff / k_max, MIN_DECEL)
     return k_eff, decel
-
-
-@dataclass
-class GroupedDecider:
-    """Runs a rule link-group by link-group, each group with its own stopping deceleration.
-
-    base: the rules' parameters (stop_decel replaced per group); the `SafetyParams` of each
-    grid value is built once and reused (the `hri` rule caches per parameters object).
-    """
-
-    rule: SpeedRule
-    base: SafetyParams
-    _params: dict[int, SafetyParams] = field(default_factory=dict)
-
-    def params_for(self, grid_index: int) -> SafetyParams:
-        """Return the parameters of deceleration DECEL_GRID**grid_index."""
-        p = self._params.get(grid_index)
-        if p is None:
-            p = dataclasses.replace(self.base, stop_decel=DECEL_GRID ** grid_index)
-            self._params[grid_index] = p
-        return p
-
-    def decide(self, scene: SafetyScene, decels: FloatArray) -> SpeedDecision:
-        """Per-link limits from each group's rule run, then one time scale (`limits.decide`).
-
-        `HriRule` takes every link's deceleration at once (`SafetyScene.link_decel`, one run).
-        """
-        if isinstance(self.rule, HriRule):
-            return decide(self.rule, dataclasses.replace(scene, link_decel=decels), self.base)
-        grid = np.floor(np.log(decels) / math.log(DECEL_GRID)).astype(np.int64)
-        limits = np.full(scene.n_links, np.inf)
-        for g in np.unique(grid):
-            d = decide(self.rule, scene, self.params_for(int(g)))
-            if d.brake:
-                return d
-            mask = grid == g
-            limits[mask] = d.link_speed[mask]
-        s = time_scale(limits, scene.link_speed_nominal)
-        reason: DecisionReason = "ok" if s >= 1.0 else ("stopped" if s <= 0.0 else "limited")
-        return SpeedDecision(s, limits, False, reason)
-
-
-LatencyAwareHriRule = HriRule
-"""The former suite-only ``hri`` rule: its corrected contact speed and per-link deceleration
-are now `limits.HriRule`'s (the name stays for the scenario suite)."""
-
-
-def rule_for(name: str) -> SpeedRule:
-    """Return the suite's rule called name (`limits.make_rule`)."""
-    return make_rule(name)
-
-
-def decision_params(control_period_s: float, decision_period_s: float,
-                    max_perception_age_s: float = 0.3) -> SafetyParams:
-    """Return the rules' parameters for a controller deciding every decision_period_s [s].
-
-    The decided cap holds until the next decision, so the hold enters T_r like a brake delay.
-    """
-    if not decision_period_s >= control_period_s > 0.0:
-        raise ConfigError(f"decision period {decision_period_s} s must be >= control period "
-                          f"{control_period_s} s > 0")
-    return SafetyParams(control_period_s=control_period_s, brake_delay_s=decision_period_s,
-                        max_perception_age_s=max_perception_age_s)
-
-
-def make_scene(robot: Robot, q: FloatArray, k_eff: FloatArray, v_cruise: float,
-               hitboxes: HitboxArrays, now_s: float, perception_valid: bool = True
-               ) -> SafetyScene:
-    """Build the rules' view of the arm at q: link speeds at nominal timing k_eff·v_cruise."""
-    seg = link_segments(robot, q)
-    return SafetyScene(now_s=now_s, link_segments=seg, link_radii=robot.radii,
-                       link_speed_nominal=k_eff * v_cruise,
-                       base_world=robot.T_world_base[:3, 3].copy(), hitboxes=hitboxes,
-                       perception_stamp_s=hitboxes.stamp_s, perception_valid=perception_valid)

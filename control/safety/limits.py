@@ -387,7 +387,8 @@ def arm_scene(robot: Robot, q: FloatArray, qd_nominal: FloatArray, hitboxes: Hit
               now_s: float, *, perception_valid: bool = True,
               unknown_map: SafetyMap | None = None, samples_per_link: int = 5,
               dt: float = 1e-6, link_segments: FloatArray | None = None,
-              link_speed_nominal: FloatArray | None = None) -> SafetyScene:
+              link_speed_nominal: FloatArray | None = None,
+              link_decel: FloatArray | None = None) -> SafetyScene:
     """Build the `SafetyScene` of an arm at q moving with joint velocity qd_nominal at s = 1.
 
     qd_nominal: (dof,) the task trajectory's joint velocity at nominal timing [rad/s or m/s]
@@ -398,6 +399,7 @@ def arm_scene(robot: Robot, q: FloatArray, qd_nominal: FloatArray, hitboxes: Hit
     link_segments: (dof, 2, 3) the segments at q [m] when the caller already has them (the
     control cycle shares them with `control.motion.multi.cycle`); link_speed_nominal: (dof,) [m/s]
     when the caller already knows them; each is computed from q, qd_nominal when None.
+    link_decel: (dof,) each link's guaranteed stopping deceleration [m/s²] (`SafetyScene`).
     """
     if samples_per_link < 2:
         raise ConfigError(f"samples_per_link must be >= 2, got {samples_per_link}")
@@ -424,6 +426,9 @@ def arm_scene(robot: Robot, q: FloatArray, qd_nominal: FloatArray, hitboxes: Hit
         if nominal.shape != (robot.dof,):
             raise ConfigError(f"link_speed_nominal must have shape ({robot.dof},), got "
                               f"{nominal.shape}")
+    if link_decel is not None and np.shape(link_decel) != (robot.dof,):
+        raise ConfigError(f"link_decel must have shape ({robot.dof},), got "
+                          f"{np.shape(link_decel)}")
     start = seg[:, :1]
     points = start + _lambdas(samples_per_link) * (seg[:, 1:] - start)
     c = chain(robot)  # link_radii, base_world: read-only, shared by every scene of this robot
@@ -431,4 +436,4 @@ def arm_scene(robot: Robot, q: FloatArray, qd_nominal: FloatArray, hitboxes: Hit
                        link_speed_nominal=nominal, base_world=c.base_origin,
                        hitboxes=hitboxes, perception_stamp_s=hitboxes.stamp_s,
                        perception_valid=perception_valid, unknown_map=unknown_map,
-                       link_points=points)
+                       link_points=points, link_decel=link_decel)

@@ -33,7 +33,7 @@ from hri.core.errors import ConfigError, choices
 from hri.pipeline.cellclock import ClockCheck, join_cell_clock
 from hri.pipeline.config import NODE_NAMES, CellConfig
 from hri.pipeline.memory import HeapTrimmer, limit_arenas
-from hri.pipeline.nodes.controller import ControllerNode
+from hri.pipeline.nodes.controller import ControllerNode, task_path
 from hri.pipeline.nodes.perception import PerceptionNode, make_detector
 from hri.pipeline.nodes.safety import SafetyNode, safety_params
 from hri.pipeline.nodes.simulation import SimulationNode
@@ -237,7 +237,7 @@ def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
                                      "accepted": limited, "trim_s": TRIM_S})
     scene = build_scene(cfg, None)
     T = cfg.controller.period_s
-    params = safety_params(cfg.safety, T)
+    params = safety_params(cfg.safety, cfg.controller)
     tcfg = transport if transport is not None else node_transport(cfg, name)
     keys = keys if keys is not None else cell_keys(cfg)
     with Node(tcfg, name, keys=keys) as node, AliveToken(node):
@@ -288,7 +288,8 @@ def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
         elif name == "controller":
             task = WaypointCycle.for_task(scene.robot, cfg.task)
             ctl = ControllerNode(scene.robot, cfg.safety, params, node,
-                                 task_waypoints=task.waypoints, history=HISTORY,
+                                 path=task_path(scene.robot, task.waypoints, cfg.controller),
+                                 history=HISTORY,
                                  max_arm_state_age_s=cfg.safety.max_arm_state_age_s)
             if on_built is not None:
                 on_built(BuiltNode(name, ctl, clock))

@@ -30,7 +30,7 @@ from control.tasks.cycle import WaypointCycle
 from hri.core.errors import HriError
 from hri.core.messages import ArmState
 from hri.pipeline.config import CellConfig
-from hri.pipeline.nodes.controller import ControllerNode, ControlOutcome
+from hri.pipeline.nodes.controller import ControllerNode, ControlOutcome, task_path
 from hri.pipeline.nodes.perception import PerceptionNode, PerceptionResult, make_detector
 from hri.pipeline.nodes.safety import SafetyNode, safety_params
 from hri.pipeline.nodes.simulation import SimulationNode
@@ -193,7 +193,7 @@ def run_replay(cfg: CellConfig, *, max_frames: int | None = None, realtime: bool
     hop_timeout = cfg.replay.step_timeout_s if timeout_s is None else timeout_s
     scene = build_scene(cfg, max_frames)
     robot = scene.robot
-    params = safety_params(cfg.safety, T)
+    params = safety_params(cfg.safety, cfg.controller)
     task = WaypointCycle.for_task(robot, cfg.task)
     wall = Wall()
     t_start = time.perf_counter()
@@ -206,8 +206,9 @@ def run_replay(cfg: CellConfig, *, max_frames: int | None = None, realtime: bool
                                     n["perception"])
         safety = SafetyNode(cfg.safety, params, robot, n["safety"])
         controller = ControllerNode(robot, cfg.safety, params, n["controller"],
+                                    path=task_path(robot, task.waypoints, cfg.controller),
                                     release_delay_s=cfg.replay.latency_s,
-                                    task_waypoints=task.waypoints, liveness_timeout_s=None)
+                                    liveness_timeout_s=None)
         # The per-region oracle judges against a perfectly informed controller of this cell:
         # T_r = decision hold + control period (no perception latency, no sensing margin).
         oracle = Oracle(replace(params, sensing_z_d=0.0), T_r=2 * T)

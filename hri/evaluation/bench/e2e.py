@@ -234,7 +234,7 @@ def _run_threads(args: argparse.Namespace) -> dict[str, Any]:
         run_periodic,
     )
     from hri.pipeline.memory import HeapTrimmer, limit_arenas
-    from hri.pipeline.nodes.controller import ControllerNode
+    from hri.pipeline.nodes.controller import ControllerNode, task_path
     from hri.pipeline.nodes.perception import PerceptionNode, make_detector
     from hri.pipeline.nodes.safety import SafetyNode, safety_params
     from hri.pipeline.nodes.simulation import SimulationNode
@@ -247,7 +247,7 @@ def _run_threads(args: argparse.Namespace) -> dict[str, Any]:
     every = max(1, round(scene.source.fps / args.rate_hz))
     cfg = replace(cfg, perception=replace(cfg.perception, every=every))
     T = cfg.controller.period_s
-    params = safety_params(cfg.safety, T)
+    params = safety_params(cfg.safety, cfg.controller)
     task = WaypointCycle.for_robot(scene.robot, cfg.task.waypoints)
     marks: Marks = {k: {} for k in MARKS}
     pace = PaceStats()
@@ -262,7 +262,8 @@ def _run_threads(args: argparse.Namespace) -> dict[str, Any]:
         perception = PerceptionNode(cfg.perception, scene.source.rig, det, n["perception"])
         safety = SafetyNode(cfg.safety, params, scene.robot, n["safety"], history=HISTORY)
         ctl = ControllerNode(scene.robot, cfg.safety, params, n["controller"],
-                             task_waypoints=task.waypoints, history=HISTORY)
+                             path=task_path(scene.robot, task.waypoints, cfg.controller),
+                             history=HISTORY)
         sim = SimulationNode(scene.robot, cfg.controller, task, n["simulation"],
                              truth=scene.truth, keep_series=False)
 

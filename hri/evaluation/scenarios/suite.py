@@ -29,20 +29,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from control.arm.kinematics import link_segments
+from control.safety.decider import Decided, Decider, TaskPath, decision_params
 from control.safety.hitboxes import HitboxArrays
-from control.safety.human_aware import (
-    GroupedDecider,
-    PathLimits,
-    PathState,
-    SegmentProfile,
-    advance,
-    decision_params,
-    make_scene,
-    path_accel,
-    rule_for,
-    stop_decels,
-)
-from control.safety.limits import RULE_NAMES, SafetyScene, SpeedDecision
+from control.safety.human_aware import PathState, advance, path_accel, stop_decels
+from control.safety.limits import RULE_NAMES, make_rule
 from control.safety.pairs import SafetyParams, pair_geometry
 from control.sim.oracle import (
     ARM_MOTION,
@@ -170,12 +160,11 @@ def scenario_inputs(spec: ScenarioSpec, perception: PerceptionParams, dt: float
             true_capsules(people))
 
 
-@functools.lru_cache(maxsize=1)
-def task_profiles() -> tuple[SegmentProfile, ...]:
-    """Return k_i(σ) of every segment of the standard task (built once per process)."""
+@functools.lru_cache(maxsize=2)
+def task_path(brake_fraction: float) -> TaskPath:
+    """Return the standard task as the decider sees it (built once per process)."""
     task = pick_place_task()
-    return tuple(SegmentProfile.build(task.robot, *task.segment(k))
-                 for k in range(task.n_segments))
+    return TaskPath.build(task.robot, task.waypoints, brake_fraction)
 
 
 def gap_lower_bound(seg: FloatArray, radii: FloatArray, mid: FloatArray, half: FloatArray,
@@ -202,12 +191,12 @@ def _left_at(people: list[PersonMotion], caps_gap: FloatArray, dt: float) -> flo
 
 def run_scenario(spec: ScenarioSpec, controller: str, config: RunConfig | None = None,
                  on_cycle: Callable[[int, float, PathState, float], None] | None = None,
-                 on_decision: Callable[[SafetyScene, FloatArray, SpeedDecision,
-                                        GroupedDecider], None] | None = None
+                 on_decision: Callable[[Decided], None] | None = None
                  ) -> RunResult:
     """Simulate one scenario under one rule; on_cycle(i, t, state, scale) observes each cycle.
 
-    on_decision(scene, decels, decision, decider) observes each decision of the rule (e.g.
+    The rule decides through `decider.Decider`, the deployed controller's decider, on the
+    model's joint state; on_decision(decided) observes each decision (e.g.
     `tools/suite_stop_causes.py`: what stopped the arm).
     """
     from control.sim import Simulation  # mujoco only when simulating
@@ -225,11 +214,10 @@ def run_scenario(spec: ScenarioSpec, controller: str, config: RunConfig | None =
     feed = ObservationFeed(observations)
     mids = 0.5 * (truth.p0 + truth.p1)
     halves = 0.5 * np.linalg.norm(truth.p1 - truth.p0, axis=2)
-    decider = GroupedDecider(rule_for(controller), decision_params(T, T_dec))
+    path = task_path(cfg.brake_fraction)
+    decider = Decider(make_rule(controller), path, decision_params(T, T_dec))
     oracle = Oracle(params=SafetyParams(control_period_s=T), T_r=T + T_dec)
-    limits = [PathLimits.for_segment(robot, *task.segment(k), cfg.brake_fraction)
-              for k in range(task.n_segments)]
-    profiles = task_profiles()
+    limits, profiles = path.limits, path.profiles
     radii = robot.radii
     h = truth.n_hitboxes
     k_seg, segments = 0, 0
@@ -253,11 +241,10 @@ def run_scenario(spec: ScenarioSpec, controller: str, config: RunConfig | None =
                 next_decision += T_dec
                 obs = feed.latest(t)
                 hb = obs.hitboxes if obs is not None else HitboxArrays.empty(-1e9)
-                k_eff, decels = stop_decels(prof, state, pl, T)
-                scene = make_scene(robot, q_a + state.sigma * dq, k_eff, pl.v, hb, t)
-                decision = decider.decide(scene, decels)
+                decided = decider.decide(q_a + state.sigma * dq, state.sigma_dot * dq, hb, t)
                 if on_decision is not None:
-                    on_decision(scene, decels, decision, decider)
+                    on_decision(decided)
+                decision = decided.decision
                 scale = 0.0 if decision.brake else decision.time_scale
             if dwell > 0.0:
                 a = 0.0

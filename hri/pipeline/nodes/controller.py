@@ -1,16 +1,12 @@
 """Controller node: each period T, the arm's speed from the newest hitboxes, or a brake (fail safe).
 
-Each cycle it builds the `control.safety` scene from the arm's last measured state and the
-newest perceived hitboxes and decides the time scaling (`limits.decide`). It brakes when
-perception is late (older than ``max_perception_age_s``), missing (the perception or safety
-node is gone: no signed heartbeat, its link or token lost — `HealthWatcher`), invalid, when
-no arm state came or the newest is older than ``max_arm_state_age_s``, or when its own clock
-jumps backwards. Every fault is counted and named in ``watchdog`` — none is ignored.
-
-Nominal link speeds (at time scale 1) are an upper bound. With the cell's task known (the same
-``cell.toml``), it is the largest link speed over the task's segments, each at the synchronised
-joint velocity the arm uses on it (both directions, plus a margin); without a task, the sum over
-joints of each joint alone at its speed limit (triangle inequality).
+Each cycle it decides the time scaling with `control.safety.decider.Decider` — the decider the
+scenario suite measures — from the arm's last measured joint state on the cell's task path
+and the newest perceived hitboxes. It brakes when perception is late (older than
+``max_perception_age_s``), missing (the perception or safety node is gone: no signed
+heartbeat, its link or token lost — `HealthWatcher`), invalid, when no arm state came or the
+newest is older than ``max_arm_state_age_s``, or when its own clock jumps backwards. Every
+fault is counted and named in ``watchdog`` — none is ignored.
 """
 
 from __future__ import annotations
@@ -24,13 +20,14 @@ from typing import Literal, get_args
 import numpy as np
 from numpy.typing import NDArray
 
-from control.arm.kinematics import link_segments
 from control.arm.robot import Robot
+from control.safety.decider import Decided, Decider, TaskPath
 from control.safety.hitboxes import HitboxArrays
-from control.safety.limits import SafetyScene, SpeedDecision, decide, link_speeds, make_rule
-from control.safety.pairs import SafetyParams
+from control.safety.limits import SpeedDecision, make_rule
+from control.safety.pairs import SafetyParams, pair_geometry
+from hri.core.errors import ConfigError
 from hri.core.messages import ArmState, BodyRegion, HitboxSet, SpeedCommand
-from hri.pipeline.config import SafetyConfig
+from hri.pipeline.config import ControllerConfig, SafetyConfig
 from hri.pipeline.nodes.lockstep import pull
 from hri.pipeline.window import SampleWindow
 from hri.transport.health import HEARTBEAT_TIMEOUT_S, HealthWatcher
@@ -42,55 +39,11 @@ FloatArray = NDArray[np.float64]
 Watchdog = Literal["ok", "limited", "stopped", "stale", "invalid", "missing", "no_data",
                    "no_arm_state", "stale_arm_state", "clock_jump"]
 WATCHDOG_STATES: tuple[Watchdog, ...] = get_args(Watchdog)
-_PROBE_S = 1e-4
 
 
-def nominal_link_speed_bound(robot: Robot, q: FloatArray) -> FloatArray:
-    """Upper bound (n_links,) [m/s] of each link's fastest point with every joint at v_max."""
-    seg = link_segments(robot, q)
-    total = np.zeros(robot.dof)
-    for k in range(robot.dof):
-        dq = np.zeros(robot.dof)
-        dq[k] = robot.v_max[k] * _PROBE_S
-        q_next = np.clip(q + dq, robot.q_min, robot.q_max)
-        if q_next[k] == q[k]:
-            q_next[k] = q[k] - dq[k]
-        total += link_speeds(seg, link_segments(robot, q_next), _PROBE_S)
-    return total
-
-
-class TaskSpeedBound:
-    """Nominal link speeds for an arm that executes the given waypoint cycle (see module doc).
-
-    margin: factor on the synchronised joint velocities (the arm re-synchronises from where it
-    starts a segment, which may differ from the waypoint by its tolerance).
-    """
-
-    def __init__(self, robot: Robot, waypoints: FloatArray, margin: float = 1.1) -> None:
-        self.robot = robot
-        w = np.asarray(waypoints, dtype=np.float64)
-        vel = []
-        for i in range(len(w)):
-            delta = np.abs(w[(i + 1) % len(w)] - w[i])
-            moving = delta > 1e-9
-            if not moving.any():
-                continue
-            f = float(np.min(robot.v_max[moving] / delta[moving]))
-            vel.append(np.sign(w[(i + 1) % len(w)] - w[i]) * delta * f * margin)
-        self.velocities = np.array(vel) if vel else np.zeros((0, robot.dof))
-
-    def __call__(self, q: FloatArray) -> FloatArray:
-        """Bound (n_links,) [m/s] at joint values q (dof,)."""
-        if not len(self.velocities):
-            return nominal_link_speed_bound(self.robot, q)
-        seg = link_segments(self.robot, q)
-        out = np.zeros(self.robot.dof)
-        for v in self.velocities:
-            for sign in (1.0, -1.0):
-                q_next = q + sign * v * _PROBE_S
-                out = np.maximum(out, link_speeds(seg, link_segments(self.robot, q_next),
-                                                  _PROBE_S))
-        return out
+def task_path(robot: Robot, waypoints: FloatArray, controller: ControllerConfig) -> TaskPath:
+    """Return the decider's view of the cell's task: its waypoint cycle, the arm's braking."""
+    return TaskPath.build(robot, waypoints, controller.brake_fraction)
 
 
 @dataclass(frozen=True)
@@ -136,32 +89,35 @@ class ControllerCounters:
 class ControllerNode:
     """The human-aware speed controller.
 
-    release_delay_s: a hitbox set counts as arrived only from ``stamp + release_delay_s`` on
-    (lock-step replay models the pipeline latency this way, so results do not depend on how
-    fast this machine is); watch: node names whose liveliness is required (empty: none);
-    history: samples kept per counter series (None: all; live nodes keep a bounded window);
-    max_arm_state_age_s: brake when the newest arm state is older than this [s] (the live
-    node: ``[safety].max_arm_state_age_s``; in-process runs hand one in every period);
-    liveness_timeout_s: a watched node without a signed heartbeat for this long is gone (None:
-    only a lost link, token or a STOPPING heartbeat count, for lock-step replay, where wall
-    time says nothing).
+    path: the task the arm executes (`task_path`), built for ``robot``; params: the rules'
+    parameters (`nodes.safety.safety_params`); release_delay_s: a hitbox set counts as arrived
+    only from ``stamp + release_delay_s`` on (lock-step replay models the pipeline latency this
+    way, so results do not depend on how fast this machine is); watch: node names whose
+    liveliness is required (empty: none); history: samples kept per counter series (None: all;
+    live nodes keep a bounded window); max_arm_state_age_s: brake when the newest arm state is
+    older than this [s] (the live node: ``[safety].max_arm_state_age_s``; in-process runs hand
+    one in every period); liveness_timeout_s: a watched node without a signed heartbeat for
+    this long is gone (None: only a lost link, token or a STOPPING heartbeat count, for
+    lock-step replay, where wall time says nothing).
     """
 
     def __init__(self, robot: Robot, cfg: SafetyConfig, params: SafetyParams,
-                 node: Node | None = None, *, release_delay_s: float = 0.0,
+                 node: Node | None = None, *, path: TaskPath, release_delay_s: float = 0.0,
                  watch: tuple[str, ...] = ("perception", "safety"),
-                 task_waypoints: FloatArray | None = None,
                  on_outcome: Callable[[ControlOutcome], None] | None = None,
                  history: int | None = None,
                  max_arm_state_age_s: float = math.inf,
                  liveness_timeout_s: float | None = HEARTBEAT_TIMEOUT_S) -> None:
+        if path.robot is not robot:
+            raise ConfigError(f"the controller's task path was built for robot "
+                              f"{path.robot.name!r}, not for the controller's {robot.name!r} "
+                              f"object; accepted: task_path(robot, ...) with the same robot")
         self.robot = robot
         self.cfg = cfg
         self.params = params
-        self.rule = make_rule(cfg.rule)
-        self.nominal: Callable[[FloatArray], FloatArray] = (
-            TaskSpeedBound(robot, task_waypoints) if task_waypoints is not None
-            else (lambda q: nominal_link_speed_bound(robot, q)))
+        self.decider = Decider(make_rule(cfg.rule), path, params)
+        self.last: Decided | None = None
+        """The last decision made from perception, with its scene (None before any)."""
         self.release_delay_s = release_delay_s
         self.max_arm_state_age_s = max_arm_state_age_s
         self.counters = ControllerCounters(history=history)
@@ -256,18 +212,13 @@ class ControllerNode:
             return brake, "missing", math.nan, math.nan
         if self._current is None:
             return brake, "no_data", math.nan, math.nan
-        q = np.asarray(self._arm.q)
-        seg = link_segments(self.robot, q)
-        scene = SafetyScene(now_s=now_s, link_segments=seg, link_radii=self.robot.radii,
-                            link_speed_nominal=self.nominal(q),
-                            base_world=self.robot.T_world_base[:3, 3], hitboxes=self._current,
-                            perception_stamp_s=self._current_stamp)
-        d = decide(self.rule, scene, self.params)
+        decided = self.decider.decide(self._arm.q, self._arm.qd, self._current, now_s)
+        self.last = decided
+        d = decided.decision
         gap = math.inf
         hb = self._current
         if len(hb):
-            from control.safety.pairs import pair_geometry
-
+            seg = decided.scene.link_segments
             per_hitbox = pair_geometry(seg, self.robot.radii, hb)[0].min(axis=0)
             j = int(np.argmin(per_hitbox))
             gap = float(per_hitbox[j])

@@ -16,13 +16,14 @@ import numpy as np
 from control.arm.kinematics import reach
 from control.arm.robot import Robot
 from control.safety.calibration import UncertaintyCalibration
+from control.safety.decider import decision_params
 from control.safety.heatmap import build_safety_map
 from control.safety.hitboxes import HitboxArrays, HitboxModel, KeypointHold, keypoint_accels
 from control.safety.pairs import SafetyParams
 from control.safety.regions import load_regions
 from hri.core.errors import ConfigError, InputDataError
 from hri.core.messages import HitboxSet, SafetyMap, SkeletonSet, implied_speed_bound
-from hri.pipeline.config import CellConfig, SafetyConfig
+from hri.pipeline.config import CellConfig, ControllerConfig, SafetyConfig
 from hri.pipeline.nodes.lockstep import pull
 from hri.pipeline.window import SampleWindow
 from hri.transport.keys import Topic
@@ -102,12 +103,18 @@ def profile_mismatch(cfg: CellConfig) -> str | None:
             f"{mine[:12]}…)" + _REMEASURE)
 
 
-def safety_params(cfg: SafetyConfig, control_period_s: float) -> SafetyParams:
-    """Return the `control.safety` parameters of a cell."""
-    return SafetyParams(control_period_s=control_period_s,
-                        max_perception_age_s=cfg.max_perception_age_s,
-                        stop_decel=cfg.stop_decel, robot_z_r=cfg.robot_z_r,
-                        sensing_z_d=cfg.sensing_z_d)
+def safety_params(cfg: SafetyConfig, controller: ControllerConfig) -> SafetyParams:
+    """Return the `control.safety` parameters of a cell (`decider.decision_params`).
+
+    The arm applies the newest speed command until its watchdog brakes it
+    (``command_timeout_s`` without a command), so a decided cap holds that long at most:
+    that is the hold the rules add to the reaction time (at least the control period).
+    """
+    return decision_params(controller.period_s,
+                           max(controller.period_s, controller.command_timeout_s),
+                           SafetyParams(max_perception_age_s=cfg.max_perception_age_s,
+                                        stop_decel=cfg.stop_decel, robot_z_r=cfg.robot_z_r,
+                                        sensing_z_d=cfg.sensing_z_d))
 
 
 @dataclass(frozen=True)
