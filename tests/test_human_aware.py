@@ -121,3 +121,20 @@ def test_contact_speed_allows_for_the_persons_acceleration_over_reaction_and_bra
     assert rule.link_limits(far, params)[0] > 1.0
     face = _scene_with(BodyRegion.FACE, 0.05, 0.3, age=0.06)
     assert rule.link_limits(face, params)[0] == 0.0
+
+
+@settings(max_examples=40, deadline=None)
+@given(k=st.integers(0, 5), sigma=st.floats(0.0, 1.0), frac=st.floats(0.0, 1.5))
+def test_compiled_stop_decels_equal_the_profile_reference(k: int, sigma: float,
+                                                          frac: float) -> None:
+    _, _, lim, prof = _segment(k)
+    state = PathState(sigma, frac * lim.v)
+    k_eff, decel = stop_decels(prof, state, lim, T)
+    # The same bound from `SegmentProfile.at` and `max_over` (module docstring).
+    sd = max(state.sigma_dot, lim.v)
+    reach = min(1.0, sigma + sd * T + sd * sd / (2.0 * lim.B))
+    k_now = prof.at(sigma)
+    k_max = np.maximum(prof.max_over(sigma, reach), k_now) + 1e-9
+    ref = np.maximum(k_now, 0.5 * k_max)
+    np.testing.assert_allclose(k_eff, ref, rtol=1e-14, atol=0.0)
+    np.testing.assert_allclose(decel, np.maximum(lim.B * ref * ref / k_max, 1e-3), rtol=1e-14)

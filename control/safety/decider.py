@@ -24,6 +24,7 @@ from numpy.typing import NDArray
 
 from control.arm.kinematics import chain
 from control.arm.robot import Robot
+from control.compiled import compiled
 from control.safety.hitboxes import HitboxArrays
 from control.safety.human_aware import PathLimits, PathState, SegmentProfile, stop_decels
 from control.safety.limits import (
@@ -78,7 +79,7 @@ class TaskPath:
     """The arm's task: the closed cycle of waypoints (W, dof) [rad], segment k from k to k+1.
 
     limits, profiles: per segment (`PathLimits`, `SegmentProfile`), built once; deltas:
-    (W, dof) each segment's q_b − q_a.
+    (W, dof) each segment's q_b − q_a; inv_norm2: (W,) 1/|q_b − q_a|².
     """
 
     robot: Robot
@@ -86,7 +87,7 @@ class TaskPath:
     limits: tuple[PathLimits, ...]
     profiles: tuple[SegmentProfile, ...]
     deltas: FloatArray = field(init=False, repr=False)
-    _inv_norm2: FloatArray = field(init=False, repr=False)
+    inv_norm2: FloatArray = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         w = self.waypoints
@@ -103,7 +104,7 @@ class TaskPath:
             raise ConfigError(f"task segment {k} has equal ends (waypoint {k} repeats); "
                               f"accepted: consecutive waypoints that differ")
         object.__setattr__(self, "deltas", deltas)
-        object.__setattr__(self, "_inv_norm2", 1.0 / norm2)
+        object.__setattr__(self, "inv_norm2", 1.0 / norm2)
 
     @staticmethod
     def build(robot: Robot, waypoints: FloatArray, brake_fraction: float, cells: int = 200
@@ -136,17 +137,47 @@ class TaskPath:
         segments nearest to q within LOCATE_TOL are returned, those the arm moves backwards
         along (σ̇ < −RATE_TOL) dropped unless every one is.
         """
-        rel = q - self.waypoints
-        sigma = np.minimum(np.maximum(np.einsum("wk,wk->w", rel, self.deltas)
-                                      * self._inv_norm2, 0.0), 1.0)
-        off = rel - sigma[:, None] * self.deltas
-        residual = np.einsum("wk,wk->w", off, off)
-        rate = (self.deltas @ qd) * self._inv_norm2
-        near = residual <= (math.sqrt(float(residual.min())) + LOCATE_TOL) ** 2
-        forward = near & (rate >= -RATE_TOL)
-        keep = np.flatnonzero(forward if forward.any() else near)
+        w = self.n_segments
+        sigma, rate, chosen = np.empty(w), np.empty(w), np.empty(w, dtype=np.int64)
+        n = _locate(np.asarray(q, dtype=np.float64), np.asarray(qd, dtype=np.float64),
+                    self.waypoints, self.deltas, self.inv_norm2, sigma, rate, chosen)
         return tuple(PathPoint(int(k), PathState(float(sigma[k]), max(float(rate[k]), 0.0)))
-                     for k in keep)
+                     for k in chosen[:n])
+
+
+@compiled
+def _locate(q: FloatArray, qd: FloatArray, starts: FloatArray, deltas: FloatArray,
+            inv_norm2: FloatArray, sigma: FloatArray, rate: FloatArray,
+            chosen: NDArray[np.int64]) -> int:
+    """`TaskPath.locate` into sigma, rate (W,) and the first n entries of chosen; returns n."""
+    w, dof = starts.shape
+    residual = np.empty(w)
+    best = np.inf
+    for k in range(w):
+        dot = 0.0
+        speed = 0.0
+        for j in range(dof):
+            dot += (q[j] - starts[k, j]) * deltas[k, j]
+            speed += deltas[k, j] * qd[j]
+        s = min(max(dot * inv_norm2[k], 0.0), 1.0)
+        off2 = 0.0
+        for j in range(dof):
+            o = (q[j] - starts[k, j]) - s * deltas[k, j]
+            off2 += o * o
+        sigma[k], rate[k], residual[k] = s, speed * inv_norm2[k], off2
+        best = min(best, off2)
+    limit = (math.sqrt(best) + LOCATE_TOL) ** 2
+    n = 0
+    for k in range(w):  # near and moving forwards (or at rest)
+        if residual[k] <= limit and rate[k] >= -RATE_TOL:
+            chosen[n] = k
+            n += 1
+    if n == 0:
+        for k in range(w):  # near, every one moving backwards along its segment
+            if residual[k] <= limit:
+                chosen[n] = k
+                n += 1
+    return n
 
 
 @dataclass(frozen=True, eq=False)

@@ -24,6 +24,7 @@ turns these into the speed decision, for the scenario suite and the deployed con
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -31,6 +32,7 @@ from numpy.typing import NDArray
 
 from control.arm.kinematics import link_segments
 from control.arm.robot import Robot
+from control.compiled import compiled
 from control.motion.joint import JointLimits, brake_accel, joint_accel
 from control.safety.limits import link_speeds
 
@@ -143,12 +145,34 @@ def stop_decels(profile: SegmentProfile, state: PathState, limits: PathLimits, T
     """Per-link (k_eff, a_i): speed per unit σ̇ [m] and guaranteed deceleration [m/s²], (dof,).
 
     k_max is taken over the worst stopping stretch from σ (a cycle at full acceleration, then
-    braking from the larger of σ̇ and the cruise speed); see the module docstring.
+    braking from the larger of σ̇ and the cruise speed); see the module docstring. The same
+    arithmetic as `SegmentProfile.at` and `max_over`, compiled: it runs every decision.
     """
-    sd = max(state.sigma_dot, limits.v)
-    reach = min(1.0, state.sigma + sd * T + sd * sd / (2.0 * limits.B))
-    k_now = profile.at(state.sigma)
-    k_max = np.maximum(profile.max_over(state.sigma, reach), k_now) + 1e-9
-    k_eff = np.maximum(k_now, 0.5 * k_max)
-    decel = np.maximum(limits.B * k_eff * k_eff / k_max, MIN_DECEL)
+    dof = profile.k.shape[1]
+    k_eff, decel = np.empty(dof), np.empty(dof)
+    _stop_decels(profile.k, float(state.sigma), float(state.sigma_dot), float(limits.v),
+                 float(limits.B), float(T), k_eff, decel)
     return k_eff, decel
+
+
+@compiled
+def _stop_decels(k: FloatArray, sigma: float, sigma_dot: float, v: float, B: float, T: float,
+                 k_eff: FloatArray, decel: FloatArray) -> None:
+    """`stop_decels` into k_eff, decel (dof,) from the profile's k (G + 1, dof)."""
+    g = k.shape[0] - 1
+    sd = max(sigma_dot, v)
+    reach = min(1.0, sigma + sd * T + sd * sd / (2.0 * B))
+    x = min(max(sigma, 0.0), 1.0) * g  # `SegmentProfile.at(sigma)`
+    i = min(int(x), g - 1)
+    f = x - i
+    lo = min(max(int(sigma * g), 0), g - 1)  # `SegmentProfile.max_over(sigma, reach)`
+    hi = min(max(int(math.ceil(reach * g)), lo + 1), g)
+    for d in range(k.shape[1]):
+        k_now = (1.0 - f) * k[i, d] + f * k[i + 1, d]
+        top = k[lo, d]
+        for r in range(lo + 1, hi + 1):
+            top = max(top, k[r, d])
+        k_max = max(top * PROFILE_SLACK, k_now) + 1e-9
+        ke = max(k_now, 0.5 * k_max)
+        k_eff[d] = ke
+        decel[d] = max(B * ke * ke / k_max, MIN_DECEL)

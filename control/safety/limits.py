@@ -23,6 +23,7 @@ from numpy.typing import NDArray
 
 from control.arm.kinematics import chain
 from control.arm.robot import Robot
+from control.compiled import compiled
 from control.safety.hitboxes import HitboxArrays
 from control.safety.pairs import (
     PreparedHitboxes,
@@ -118,9 +119,6 @@ class SpeedRule(ABC):
         """Return the allowed speed per link, shape (n_links,) [m/s]."""
 
 
-_MINUS_ONE = np.array(-1, dtype=np.int64)  # 0-d: numpy takes it faster than a Python int
-
-
 @dataclass(frozen=True, eq=False)
 class PaddedMap:
     """A heat-map prepared for fast lookups: the grid with a one-voxel border of 0 around it.
@@ -155,11 +153,27 @@ class PaddedMap:
 
     def lookup(self, points: FloatArray) -> FloatArray:
         """Return the allowed speed (P,) [m/s] at points (P, 3); 0 outside the grid."""
-        idx = np.floor((points - self.origin) * self.inv_voxel).astype(np.int64)
-        # Index -1 and the shape itself are border voxels of the padded grid (value 0).
-        idx = np.minimum(np.maximum(idx, _MINUS_ONE), self.top)
-        result: FloatArray = self.values[idx @ self.strides + self.offset]
-        return result
+        pts = np.asarray(points, dtype=np.float64)
+        out = np.empty(pts.shape[0])
+        _lookup(pts, self.origin, self.inv_voxel, self.top, self.strides, int(self.offset),
+                self.values, out)
+        return out
+
+
+@compiled
+def _lookup(points: FloatArray, origin: FloatArray, inv_voxel: float, top: NDArray[np.int64],
+            strides: NDArray[np.int64], offset: int, values: FloatArray, out: FloatArray
+            ) -> None:
+    """`PaddedMap.lookup` into out (P,)."""
+    for p in range(points.shape[0]):
+        flat = offset
+        for a in range(3):
+            x = np.floor((points[p, a] - origin[a]) * inv_voxel)
+            # Index -1 and the shape itself are border voxels of the padded grid (value 0); a
+            # NaN coordinate is outside too.
+            i = -1 if not x >= -1.0 else (top[a] if x >= top[a] else int(x))
+            flat += i * strides[a]
+        out[p] = values[flat]
 
 
 class HriRule(SpeedRule):

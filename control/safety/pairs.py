@@ -9,12 +9,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from control.arm.geometry import segment_closest_params
+from control.compiled import compiled
 from control.safety.hitboxes import HitboxArrays
 from control.safety.regions import RegionTable, load_regions
 from control.safety.separation import (
@@ -232,8 +232,9 @@ def prepare(hb: HitboxArrays, params: SafetyParams) -> PreparedHitboxes:
     return PreparedHitboxes(source=hb, table=table)
 
 
+@compiled
 def _link_limits_kernel(seg: FloatArray, radii: FloatArray, tab: FloatArray, T_r: float,
-                        a_s: FloatArray, out: FloatArray) -> None:  # pragma: no cover - jitted
+                        a_s: FloatArray, out: FloatArray) -> None:
     """`fast_link_limits` into out (n, H): seg (n, 2, 3), radii (n,), tab (H, 27), a_s (n,)."""
     n, h = seg.shape[0], tab.shape[0]
     near_d, near_v, far_v, shave = (ISO13855_NEAR_DISTANCE, ISO13855_NEAR_SPEED,
@@ -319,22 +320,6 @@ def _link_limits_kernel(seg: FloatArray, radii: FloatArray, tab: FloatArray, T_r
             out[i, j] = max(max(r_cap, min(r_zero, r_acc)), v_c)
 
 
-_compiled: Any = None
-
-
-def _kernel() -> Any:
-    """Return the compiled kernel (Numba, compiled on first use and cached on disk)."""
-    global _compiled
-    if _compiled is None:
-        try:
-            import numba
-        except ImportError:  # pragma: no cover - numba is a dependency; slow but the same
-            _compiled = _link_limits_kernel
-        else:
-            _compiled = numba.njit(cache=True, nogil=True)(_link_limits_kernel)
-    return _compiled
-
-
 def fast_link_limits(link_segments: FloatArray, link_radii: FloatArray, prep: PreparedHitboxes,
                      T_r: float, a_s: float | FloatArray) -> FloatArray:
     """Return the allowed speed (n, H) [m/s] per link × hitbox (pair geometry + limits fused).
@@ -354,19 +339,16 @@ def fast_link_limits(link_segments: FloatArray, link_radii: FloatArray, prep: Pr
 
     a_s: the stopping deceleration [m/s²], one for every link or one per link (n,).
     """
-    seg = np.ascontiguousarray(link_segments, dtype=np.float64)
-    n = seg.shape[0]
-    if seg.shape != (n, 2, 3) or np.shape(link_radii) != (n,):
+    n = link_segments.shape[0]
+    if link_segments.shape != (n, 2, 3) or link_radii.shape != (n,):
         raise ConfigError(f"fast_link_limits: link_segments must have shape (n, 2, 3) and "
-                          f"link_radii (n,), got {seg.shape} and {np.shape(link_radii)}")
-    decel = np.ascontiguousarray(np.broadcast_to(np.asarray(a_s, dtype=np.float64), (n,))) \
-        if np.ndim(a_s) == 0 else np.ascontiguousarray(a_s, dtype=np.float64)
-    if decel.shape != (n,) or not np.all(decel > 0.0):
+                          f"link_radii (n,), got {link_segments.shape} and {link_radii.shape}")
+    decel = np.full(n, float(a_s)) if np.ndim(a_s) == 0 else np.asarray(a_s, dtype=np.float64)
+    if decel.shape != (n,) or not (n == 0 or decel.min() > 0.0):
         raise ConfigError(f"fast_link_limits: a_s must be one value or one per link ({n},), "
                           f"all > 0 m/s², got {np.asarray(a_s).tolist()}")
     out = np.empty((n, prep.table.shape[0]))
-    _kernel()(seg, np.ascontiguousarray(link_radii, dtype=np.float64), prep.table, float(T_r),
-              decel, out)
+    _link_limits_kernel(link_segments, link_radii, prep.table, float(T_r), decel, out)
     return out
 
 

@@ -5,14 +5,15 @@ T = 1 ms, exact model plant), so the mix of cycles that recompute the capsule ga
 that bound them from the previous exact values (`control.motion.multi.GapCache`) is the one the
 controller meets in operation; `cycle_exact_us` forces the exact computation every cycle.
 
-`human_aware_cycle_us` times the full human-aware cycle on the same states (issue 5): the arm's
-link capsules from kinematics at q (computed once, shared by the scene and the joint guards) and
-its nominal link speeds, 7 links against 20 hitboxes of a reaching person plus a heat-map
-lookup of unknown occupancy (`control.safety.limits.decide` with the `hri` rule), then the
-joint cycle with all braking guards (`control.motion.multi.cycle`). The per-perception-frame hitbox
-constants (`pairs.prepare`) are made once, as in operation (30 Hz perception, 1 kHz control).
-`safety_decision_us` is the decision alone on a fixed scene
-(`hri.evaluation.bench.human_aware_cycle`).
+`human_aware_cycle_us` times the full human-aware cycle on the same states (issue 5): the
+deployed controller's decision (`control.safety.decider.Decider` with the `hri` rule, the task
+being the reach and back) — the state located on the task, each link's nominal speed and
+stopping deceleration, the link capsules from kinematics at q (computed once, shared by the
+scene and the joint guards), 7 links against 20 hitboxes of a reaching person plus a heat-map
+lookup of unknown occupancy — then the joint cycle with all braking guards
+(`control.motion.multi.cycle`). The per-perception-frame hitbox constants (`pairs.prepare`) are
+made once, as in operation (30 Hz perception, 1 kHz control). `safety_decision_us` is the
+rule's decision alone on a fixed scene (`hri.evaluation.bench.human_aware_cycle`).
 """
 
 from __future__ import annotations
@@ -59,22 +60,23 @@ def _record_states(robot: Any, rng: np.random.Generator, T: float
 
 def _human_aware_samples(robot: Any, states: list[tuple[Any, ...]], params: Any, seed: int
                          ) -> list[float]:
-    """Time scene building + safety decision + joint guards on recorded states [µs]."""
+    """Time the decider + joint guards on recorded states [µs]."""
     from control.motion.multi import cycle
-    from control.safety.limits import HriRule, arm_scene, decide
+    from control.safety.decider import Decider, TaskPath, decision_params
+    from control.safety.limits import HriRule
     from hri.evaluation.bench.human_aware_cycle import cycle_scene
 
     scene0, safety_params = cycle_scene(seed)
-    rule = HriRule()
+    path = TaskPath.build(robot, np.stack([states[0][0], states[0][2]]), brake_fraction=0.7)
+    decider = Decider(HriRule(), path, decision_params(params.T, params.T, safety_params))
+    hitboxes, now_s, unknown = scene0.hitboxes, scene0.now_s, scene0.unknown_map
     samples: list[float] = []
     clock = time.perf_counter_ns
     for q, qd, q1, cache in states[::5]:
         t0 = clock()
         # The link capsules at q are computed once (in the scene) and shared with the guards.
-        scene = arm_scene(robot, q, qd, scene0.hitboxes, scene0.now_s,
-                          unknown_map=scene0.unknown_map)
-        decide(rule, scene, safety_params)
-        cycle(q, qd, q1, params, cache, link_segments=scene.link_segments)
+        decided = decider.decide(q, qd, hitboxes, now_s, unknown_map=unknown)
+        cycle(q, qd, q1, params, cache, link_segments=decided.scene.link_segments)
         samples.append((clock() - t0) * 1e-3)
     return samples
 
