@@ -262,6 +262,19 @@ class Decider:
         return Decided(np.asarray(q, dtype=np.float64), np.asarray(qd, dtype=np.float64),
                        point, scene, self._apply(scene, decels))
 
+    def warm_up(self) -> None:
+        """Decide once for a person far away: the compiled loops ready before the first period.
+
+        Compiling them, or loading them from Numba's cache, takes seconds.
+        """
+        far = np.full((1, 3), 1e3)
+        z = np.zeros((1, 3))
+        hb = HitboxArrays(p0=far, p1=far.copy(), radius=np.array([0.1]),
+                          region=np.zeros(1, np.int64), v0=z, v1=z.copy(),
+                          speed_sigma=np.zeros(1), measured=np.ones(1, bool),
+                          track_id=np.zeros(1, np.int64), stamp_s=0.0)
+        self.decide(self.path.waypoints[0], np.zeros(self.path.robot.dof), hb, 0.0)
+
     def _apply(self, scene: SafetyScene, decels: FloatArray) -> SpeedDecision:
         """Apply the rule: per-link decelerations for ``hri``, grid groups for the others."""
         if isinstance(self.rule, HriRule):

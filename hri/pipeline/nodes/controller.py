@@ -116,6 +116,7 @@ class ControllerNode:
         self.cfg = cfg
         self.params = params
         self.decider = Decider(make_rule(cfg.rule), path, params)
+        self.decider.warm_up()
         self.last: Decided | None = None
         """The last decision made from perception, with its scene (None before any)."""
         self.release_delay_s = release_delay_s
