@@ -238,7 +238,9 @@ class SafetyConfig:
     """Speed rule and fail-safe thresholds (``control.safety``).
 
     max_perception_age_s: perception older than this means brake [s]; map_every: publish the
-    heat-map every n-th hitbox set; map_voxel_m: its voxel size [m].
+    heat-map every n-th hitbox set; map_voxel_m: its voxel size [m]; stop_decel: the stopping
+    deceleration [m/s²] the heat-map and the replay's oracle assume (the controller takes each
+    link's own from the task path: `control.safety.decider`).
 
     uncertainty: how each received keypoint's reported covariances become the bounds the
     hitboxes inflate by (`control.safety.calibration`): ``profile`` (default) calibrates them
