@@ -72,3 +72,14 @@ def test_fixed_waypoints_kind_and_bad_block_count() -> None:
     assert np.allclose(fixed.waypoints, TaskConfig().waypoints)
     with pytest.raises(ConfigError, match="blocks is 1; accepted: 2 to 8"):
         planned_cycle(robot, 1, 0.0)
+
+
+def test_repeated_waypoints_are_refused_by_index() -> None:
+    robot = get_robot("panda")
+    q = (0.0, -0.3, 0.0, -2.2, 0.0, 1.9, 0.8)
+    other = (0.3, -0.3, 0.0, -2.0, 0.0, 1.9, 0.8)
+    with pytest.raises(ConfigError, match="task waypoints 1 and 2 are equal"):
+        WaypointCycle.for_robot(robot, (q, other, other))
+    with pytest.raises(ConfigError, match="task waypoints 2 and 0 are equal"):
+        WaypointCycle.for_robot(robot, (q, other, q))
+    assert len(WaypointCycle.for_robot(robot, (q, other)).waypoints) == 2

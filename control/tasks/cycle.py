@@ -60,6 +60,10 @@ class WaypointCycle:
             if not robot.within_limits(q):
                 raise ConfigError(f"task waypoint {i} {q.tolist()} is outside the joint limits "
                                   f"of {robot.name!r}")
+            if np.array_equal(q, w[(i + 1) % len(w)]):
+                raise ConfigError(f"task waypoints {i} and {(i + 1) % len(w)} are equal; "
+                                  f"accepted: consecutive waypoints (the last and the first "
+                                  f"too) that differ")
         return WaypointCycle(w)
 
     @staticmethod
