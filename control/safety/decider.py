@@ -45,8 +45,10 @@ FloatArray = NDArray[np.float64]
 
 DECEL_GRID = 2.0
 """Ratio between neighbouring deceleration groups of the baselines (each rounded down)."""
-LOCATE_TOL = 1e-6
-"""Joint-space distance [rad] within which two segments fit the arm's state equally well."""
+LOCATE_TOL = 1e-3
+"""Joint-space distance [rad] within which two segments fit the arm's state equally well: above
+the joints' arrival tolerance (1e-4 rad each), so that just after a waypoint both the finished
+segment and the next one are decided."""
 RATE_TOL = 1e-9
 """Progress rate [1/s] below which a backward σ̇ on a segment is rounding, not motion."""
 
