@@ -51,15 +51,16 @@ MAX_PERCEPTION_AGE_S = 1.0
 """[safety].max_perception_age_s: older perception is trusted as the scene (0.3 s by default;
 a person at the ISO 13855 2 m/s moves 2 m in 1 s)."""
 MAX_STOP_DECEL = 10.0
-"""[safety].stop_decel [m/s²]: the rule assumes every link point brakes this hard; more than
-a collaborative arm's braking shrinks the separation it keeps to nothing."""
+"""[safety].stop_decel [m/s²]: the heat-map assumes every link point brakes this hard; more
+than a collaborative arm's braking shrinks the separation it keeps to nothing."""
 MAX_PERIOD_S = 0.05
 """[controller].period_s: one decision holds for a whole period."""
 MAX_COMMAND_TIMEOUT_S = 0.1
 """[controller].command_timeout_s: the arm keeps its last command this long on its own."""
 MIN_BRAKE_FRACTION = 0.5
-"""[controller].brake_fraction: the arm brakes at this fraction of its deceleration limits,
-while the rule assumes [safety].stop_decel; a weak brake would not stop in that distance."""
+"""[controller].brake_fraction: the arm brakes at this fraction of its deceleration limits
+(the controller's per-link stopping decelerations follow from it); a weak brake would keep
+the arm stopped near people."""
 MAX_STALL_S = 5.0
 """[source].stall_s: a camera silent this long is reported as stopped."""
 MAX_LEASE_S = 10.0

@@ -72,7 +72,7 @@ def preflight(cfg: CellConfig) -> Preflight:
     except HriError as exc:
         problems.append(f"[task]: {exc}")
     try:
-        SafetyNode(cfg.safety, safety_params(cfg.safety, cfg.controller.period_s), scene.robot)
+        SafetyNode(cfg.safety, safety_params(cfg.safety, cfg.controller), scene.robot)
     except HriError as exc:
         problems.append(str(exc))
     else:
