@@ -31,8 +31,8 @@ from hri.core.messages import (
     SkeletonSet,
     SpeedCommand,
 )
-from hri.pipeline.config import Ros2Config, SafetyConfig
-from hri.pipeline.nodes.controller import ControllerNode
+from hri.pipeline.config import ControllerConfig, Ros2Config, SafetyConfig
+from hri.pipeline.nodes.controller import ControllerNode, task_path
 from hri.pipeline.nodes.ros2 import Ros2BridgeNode
 from hri.pipeline.nodes.safety import safety_params
 from hri.pipeline.replay import Cell
@@ -379,9 +379,11 @@ def test_person_topics_come_and_go_with_their_tracks() -> None:
 def test_the_controller_brakes_on_a_stale_arm_state() -> None:
     robot = get_robot("panda")
     cfg = SafetyConfig()
-    ctl = ControllerNode(robot, cfg, safety_params(cfg, 0.01), watch=(),
-                         max_arm_state_age_s=cfg.max_arm_state_age_s)
     q = np.array([0.0, -0.3, 0.0, -2.2, 0.0, 1.9, 0.8])
+    sweep = np.stack([q, q + np.array([0.4, 0.2, 0.0, 0.2, 0.0, 0.0, 0.0])])
+    ctl = ControllerNode(robot, cfg, safety_params(cfg, ControllerConfig()),
+                         path=task_path(robot, sweep, ControllerConfig()), watch=(),
+                         max_arm_state_age_s=cfg.max_arm_state_age_s)
     ctl.offer_arm_state(ArmState(stamp_s=1.0, q=q, qd=np.zeros(7)))
     ctl.offer_hitboxes(HitboxSet(stamp_s=1.0))
     assert ctl.step(1.0 + cfg.max_arm_state_age_s - 0.01).watchdog == "ok"
