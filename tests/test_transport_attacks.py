@@ -32,7 +32,7 @@ from control.safety.hitboxes import HitboxModel
 from control.tasks.cycle import WaypointCycle
 from hri.core.messages import ArmState, HitboxSet, RejectReason, Skeleton3D, SpeedCommand
 from hri.pipeline.config import ControllerConfig, SafetyConfig, TaskConfig
-from hri.pipeline.nodes.controller import ControllerNode
+from hri.pipeline.nodes.controller import ControllerNode, task_path
 from hri.pipeline.nodes.safety import safety_params
 from hri.pipeline.nodes.simulation import SimulationNode
 from hri.pipeline.replay import Cell
@@ -47,6 +47,15 @@ from hri.transport.session import Node, TypedPublisher, undeclare
 DEADLINE_S = 10.0
 T = 0.01
 Q0 = np.array([0.0, -0.3, 0.0, -2.2, 0.0, 1.9, 0.8])
+
+
+def _controller(robot: Any, cfg: SafetyConfig, node: Node, watch: tuple[str, ...]
+                ) -> ControllerNode:
+    """The deployed controller, its arm on the default waypoint sweep (from Q0)."""
+    task = WaypointCycle.for_task(robot, TaskConfig(kind="waypoints"))
+    return ControllerNode(robot, cfg, safety_params(cfg, ControllerConfig(period_s=T)), node,
+                          path=task_path(robot, task.waypoints, ControllerConfig(period_s=T)),
+                          watch=watch)
 
 
 def person_near(stamp: float) -> HitboxSet:
@@ -81,7 +90,7 @@ def _time_scales(forgers: list[Forger], cycles: int = 120,
         n = cell.nodes
         robot = get_robot("panda")
         cfg = SafetyConfig()
-        ctl = ControllerNode(robot, cfg, safety_params(cfg, T), n["controller"], watch=())
+        ctl = _controller(robot, cfg, n["controller"], watch=())
         boxes = n["safety"].publisher(Topic.HITBOXES)
         arm = n["simulation"].publisher(Topic.ARM_STATE)
         held: list[Any] = []
@@ -353,7 +362,7 @@ def test_a_forged_liveliness_token_does_not_hide_perceptions_death(
     with Node(loopback_peer(port, cell), "controller", keys=keys) as node:
         node.wait_for_peers(1, DEADLINE_S)
         # the deployed controller (its heartbeat timeout on), watching perception
-        ctl = ControllerNode(robot, cfg, safety_params(cfg, T), node, watch=("perception",))
+        ctl = _controller(robot, cfg, node, watch=("perception",))
         watcher = HealthWatcher(node)  # the same evidence, to read why
         perception = _start(PERCEPTION, str(port), cell, str(key_dir))
         forger = raw_session(port, cell)
