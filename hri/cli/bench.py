@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import platform
 import time
 
 from hri.cli.family import emit, register_family, run_member
@@ -28,12 +27,11 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
 
 def run(args: argparse.Namespace) -> int:
     """Run the chosen benchmark, stamp machine facts, print and optionally write JSON."""
+    from hri.evaluation.bench.machine import machine_facts
+
     started = time.time()
+    machine = machine_facts()  # the load average before the run, not the benchmark's own
     result = run_member(args)
-    result.setdefault("machine", {
-        "python": platform.python_version(),
-        "platform": platform.platform(),
-        "processor": platform.processor(),
-    })
+    result.setdefault("machine", machine)
     result.setdefault("wall_seconds", time.time() - started)
     return emit(args, result)

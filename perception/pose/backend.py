@@ -103,33 +103,40 @@ class OnnxBackend(PoseBackend):
 
     def __init__(self, model: OnnxModel | Path = "fp32", intra_op_num_threads: int = 2,
                  graph_optimization: GraphOptimization = "all") -> None:
-        import onnxruntime as ort
-
         path = _onnx_path(model)
-        if intra_op_num_threads < 1:
-            raise InputDataError(
-                f"intra_op_num_threads is {intra_op_num_threads}; must be >= 1")
-        levels = {
-            "disable": ort.GraphOptimizationLevel.ORT_DISABLE_ALL,
-            "basic": ort.GraphOptimizationLevel.ORT_ENABLE_BASIC,
-            "extended": ort.GraphOptimizationLevel.ORT_ENABLE_EXTENDED,
-            "all": ort.GraphOptimizationLevel.ORT_ENABLE_ALL,
-        }
-        if graph_optimization not in levels:
-            raise InputDataError(f"unknown graph_optimization {graph_optimization!r}; "
-                                 f"accepted: {choices(levels)}")
-        options = ort.SessionOptions()
-        options.intra_op_num_threads = intra_op_num_threads
-        options.inter_op_num_threads = 1
-        options.graph_optimization_level = levels[graph_optimization]
-        options.add_session_config_entry("session.intra_op.allow_spinning", "0")
-        self._session = ort.InferenceSession(str(path), options,
-                                             providers=["CPUExecutionProvider"])
+        self._session = cpu_session(path, intra_op_num_threads, graph_optimization)
         self.model_path = path
 
     def _run(self, image_nhwc: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         heatmaps, pafs = self._session.run(["heatmaps", "pafs"], {"image": image_nhwc})
         return np.asarray(heatmaps[0]), np.asarray(pafs[0])
+
+
+def cpu_session(path: Path, threads: int, graph_optimization: GraphOptimization = "all") -> Any:
+    """Open an ONNX Runtime CPU session: `threads` intra-op threads, one inter-op, no spinning.
+
+    Spinning is off: when ORT alternates with OpenCV work, spinning threads make both about
+    twice as slow (DESIGN.md).
+    """
+    import onnxruntime as ort  # optional (the `perception` extra)
+
+    if threads < 1:
+        raise InputDataError(f"intra_op_num_threads is {threads}; must be >= 1")
+    levels = {
+        "disable": ort.GraphOptimizationLevel.ORT_DISABLE_ALL,
+        "basic": ort.GraphOptimizationLevel.ORT_ENABLE_BASIC,
+        "extended": ort.GraphOptimizationLevel.ORT_ENABLE_EXTENDED,
+        "all": ort.GraphOptimizationLevel.ORT_ENABLE_ALL,
+    }
+    if graph_optimization not in levels:
+        raise InputDataError(f"unknown graph_optimization {graph_optimization!r}; "
+                             f"accepted: {choices(levels)}")
+    options = ort.SessionOptions()
+    options.intra_op_num_threads = threads
+    options.inter_op_num_threads = 1
+    options.graph_optimization_level = levels[graph_optimization]
+    options.add_session_config_entry("session.intra_op.allow_spinning", "0")
+    return ort.InferenceSession(str(path), options, providers=["CPUExecutionProvider"])
 
 
 Precision = Literal["f32", "bf16"]

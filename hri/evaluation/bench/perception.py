@@ -44,6 +44,7 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     """Run the benchmark; JSON-ready result."""
     from dataclasses import replace
 
+    from hri.evaluation.bench.machine import precision_used
     from hri.evaluation.perception import options_from_args
     from perception.builder import config_json, make_estimators
     from perception.people import STAGES, PeoplePipeline
@@ -118,6 +119,7 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
         "cpu_count": os.cpu_count(),
         # the same dict as `hri eval perception` reports: one configuration, both figures
         "config": config_json(options),
+        "precision_used": precision_used(estimators[0].backend),
         "targets": {"skeleton_rate_hz": TARGET_RATE_HZ, "latency_p99_ms": TARGET_P99_MS,
                     "met": bool(rate >= TARGET_RATE_HZ and lat["p99"] <= TARGET_P99_MS)},
         "ok": True,

@@ -1,7 +1,9 @@
-"""Pose network: OpenVINO (f32, bf16) vs ONNX Runtime vs torch per size, grouping, int8.
+"""Pose networks: OpenVINO (f32, bf16) vs ONNX Runtime vs torch per size, grouping, MoveNet.
 
 Runs on the real Pose2Sim frames in tests/data/pose2sim (BSD-3). Network times are per call
 with the chosen intra-op threads; grouping is timed on the network output of the same frames.
+MoveNet Thunder (the top-down keypoint network) is timed per 256x256 crop of each person
+OpenPose found there, alone and with its crop and mapping (`TopDownEstimator`).
 """
 
 from __future__ import annotations
@@ -31,6 +33,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="also time each ONNX Runtime graph optimisation level")
     parser.add_argument("--int8", action="store_true",
                         help="also build a static int8 (QDQ) model and report speed and error")
+    parser.add_argument("--no-movenet", action="store_true",
+                        help="skip the MoveNet top-down keypoint network")
 
 
 def _frames() -> list[np.ndarray]:
@@ -171,7 +175,60 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
         }
     if args.int8:
         result["int8"] = _int8_report(onnx, ONNX_PATHS["fp32"], frames, sizes, args)
+    if not args.no_movenet:
+        result["movenet"] = _movenet_report(args)
     return result
+
+
+def _movenet_report(args: argparse.Namespace) -> dict[str, Any]:
+    """MoveNet Thunder per crop: each backend and precision, then crop + network + mapping."""
+    import json
+
+    import cv2
+
+    from perception.pose.movenet import (
+        MoveNetOnnx,
+        MoveNetOpenVino,
+        SquareCrop,
+        TopDownEstimator,
+    )
+
+    boxes: list[tuple[np.ndarray, tuple[float, float, float, float]]] = []
+    for name, persons in json.loads((FRAMES_DIR / "reference.json").read_text()).items():
+        image = cv2.imread(str(FRAMES_DIR / f"{name}.jpg"))
+        for person in persons:
+            pts = np.array(list(person.values()), dtype=np.float64)
+            if image is not None and len(pts) >= 10:
+                boxes.append((image, (*pts.min(axis=0), *pts.max(axis=0))))
+    nets: dict[str, Any] = {"onnx": MoveNetOnnx("thunder", threads=args.threads)}
+    if not args.no_openvino:
+        nets.update({f"openvino_{p}": MoveNetOpenVino("thunder", threads=args.threads,
+                                                      precision=p) for p in ("f32", "bf16")})
+    size = nets["onnx"].input_size
+    crops = [cv2.cvtColor(SquareCrop.around(b).cut(img, size), cv2.COLOR_BGR2RGB)
+             for img, b in boxes]
+    report: dict[str, Any] = {"model": "thunder", "input_px": size, "crops": len(crops),
+                              "threads": args.threads}
+    for key, net in nets.items():
+        wall: list[float] = []
+        cpu: list[float] = []
+        for _ in range(max(1, args.repeats // len(crops))):
+            for crop in crops:
+                wall.extend(_time_calls(net.infer, crop, 1, cpu))
+        report[f"{key}_ms"] = summarize(wall, 1e3)
+        report[f"{key}_cpu_ms"] = summarize(cpu, 1e3)
+        report[f"{key}_used"] = net.precision_used
+    best = nets.get("openvino_bf16", nets["onnx"])
+    estimator = TopDownEstimator(best)
+    total: list[float] = []
+    for _ in range(max(1, args.repeats // len(boxes))):
+        for image, b in boxes:
+            t0 = time.perf_counter()
+            estimator.estimate(image, b)
+            total.append(time.perf_counter() - t0)
+    report["top_down_estimate_ms"] = summarize(total, 1e3)
+    report["top_down_precision_used"] = best.precision_used
+    return report
 
 
 def _int8_report(onnx: Any, src: Path, frames: list[np.ndarray],
