@@ -15,6 +15,7 @@ from hri.core.errors import InputDataError
 from perception.people import PROFILES, PeopleConfig
 from perception.pose.backend import BackendName, Precision, make_backend
 from perception.pose.estimator import InputSize, PoseEstimator
+from perception.pose.movenet import KEYPOINT_BACKENDS, TopDownEstimator, make_keypoint_net
 
 
 @dataclass(frozen=True)
@@ -45,6 +46,20 @@ def make_estimators(options: RunOptions) -> list[PoseEstimator]:
     return [make_estimator(options) for _ in range(options.workers)]
 
 
+def make_top_down(options: RunOptions) -> list[TopDownEstimator]:
+    """One top-down crop estimator per worker when the configuration takes MoveNet keypoints.
+
+    The crop network runs on the configuration's backend (ONNX Runtime for "torch", which
+    has no MoveNet) with the same threads and precision.
+    """
+    if options.config.keypoints != "movenet":
+        return []
+    name = options.backend if options.backend in KEYPOINT_BACKENDS else "onnx"
+    return [TopDownEstimator(make_keypoint_net(name, threads=options.threads,
+                                               precision=options.precision),
+                             options.config.crop) for _ in range(options.workers)]
+
+
 def config_json(options: RunOptions) -> dict[str, Any]:
     """Return the configuration of a run as JSON (the same dict in eval and bench results)."""
     c = options.config
@@ -53,6 +68,7 @@ def config_json(options: RunOptions) -> dict[str, Any]:
             "threads": options.threads, "workers": options.workers,
             "image_height": c.image_height, "input_size": [c.input_width, c.input_height],
             "flip": c.flip, "schedule": c.schedule, "full_every": c.full_every,
+            "keypoints": c.keypoints, "crop_scale": c.crop.scale,
             "kcf_scale": c.tracking.kcf_scale, "fragment_gate_px": c.fragment_gate_px,
             "people_config_sha256": people_config_digest(c)}
 

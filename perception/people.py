@@ -32,6 +32,7 @@ from hri.core.messages import N_KEYPOINTS, Skeleton3D, SkeletonSet
 from hri.core.skeleton import CocoPart as P
 from perception.association import (
     AssociationParams,
+    Group,
     Observation,
     TrackPrediction,
     associate,
@@ -41,18 +42,23 @@ from perception.association import (
 from perception.calibration import CameraModel, Rig
 from perception.kalman import KalmanParams, KeypointKalman
 from perception.pose.estimator import PoseEstimator
-from perception.pose.types import Detections2D
+from perception.pose.movenet import CropParams, TopDownEstimator
+from perception.pose.types import Detections2D, Pose2D
 from perception.recording import RigFrame
 from perception.stereo import backproject, depth_at
+from perception.topdown import JOB_COST, CropJob, balance, crop_jobs, crop_targets
 from perception.tracking import TrackingParams, ViewTracker, union_box
 from perception.triangulation import Triangulated, TriangulationParams, triangulate
+from perception.view_quality import ViewQuality, ViewQualityParams
 
 FloatArray = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]
 Schedule = Literal["all", "alternate"]
 SCHEDULES: tuple[Schedule, ...] = ("all", "alternate")
-STAGES = ("resize", "tracking", "network", "grouping", "association", "triangulation",
-          "kalman")
+KeypointSource = Literal["openpose", "movenet"]
+KEYPOINT_SOURCES: tuple[KeypointSource, ...] = ("openpose", "movenet")
+STAGES = ("resize", "tracking", "network", "grouping", "crops", "association",
+          "triangulation", "kalman")
 
 
 @dataclass(frozen=True)
@@ -63,6 +69,14 @@ class PeopleConfig:
     input_width/input_height: the largest network input [px], multiples of 8;
     input_step: the network input of a crop is rounded up to multiples of this [px] (few
     distinct shapes: bounded runtime caches, no recompilation stalls);
+    keypoints: where each view's keypoints of a person come from: "openpose" — the
+    OpenPose-style network on the region of the boxes (its passes follow `schedule`);
+    "movenet" — a top-down crop of each associated person through MoveNet every frame
+    (`perception.topdown`), the OpenPose-style network only finding people (full-image
+    passes every `full_every` frames per view, and in a view without tracks);
+    crop: the top-down crops' settings;
+    view_quality: weigh each view's keypoints by their measured residuals against the other
+    views (`perception.view_quality`; with three views or more), None = equal weights;
     flip: average the network's maps over the input and its mirror (2x network cost);
     schedule: network on every view each frame ("all") or on half of them in turn
     ("alternate": one of two views, two of four);
@@ -87,6 +101,9 @@ class PeopleConfig:
     input_width: int = 208
     input_height: int = 368
     input_step: int = 32
+    keypoints: KeypointSource = "openpose"
+    crop: CropParams = field(default_factory=lambda: CropParams(min_parts=6))
+    view_quality: ViewQualityParams | None = None
     flip: bool = False
     schedule: Schedule = "alternate"
     full_every: int = 30
@@ -113,6 +130,9 @@ class PeopleConfig:
     def __post_init__(self) -> None:
         if self.schedule not in SCHEDULES:
             raise InputDataError(f"schedule {self.schedule!r}; accepted: {choices(SCHEDULES)}")
+        if self.keypoints not in KEYPOINT_SOURCES:
+            raise InputDataError(f"keypoints {self.keypoints!r}; accepted: "
+                                 f"{choices(KEYPOINT_SOURCES)}")
         if self.image_height < 0 or self.full_every < 1 or self.min_views_new < 2:
             raise InputDataError("PeopleConfig: image_height >= 0, full_every >= 1 and "
                                  "min_views_new >= 2 are required")
@@ -333,14 +353,15 @@ class PeoplePipeline:
     context manager (or call `close`) when there are several;
     clock: monotonic seconds, only for the timing breakdown; depth: optional view name →
     depth image source (a callable frame → (H, W) depth [m] at the working resolution) for
-    keypoints that only one view sees.
+    keypoints that only one view sees; top_down: the crop network, one per estimator
+    (worker), required when `config.keypoints` is "movenet".
     """
 
     def __init__(self, rig: Rig, estimator: PoseEstimator | Sequence[PoseEstimator],
                  config: PeopleConfig | None = None,
                  *, clock: Callable[[], float] = time.perf_counter,
-                 depth: Mapping[str, Callable[[RigFrame], NDArray[np.float32]]] | None = None
-                 ) -> None:
+                 depth: Mapping[str, Callable[[RigFrame], NDArray[np.float32]]] | None = None,
+                 top_down: Sequence[TopDownEstimator] = ()) -> None:
         self.config = cfg = config if config is not None else PeopleConfig()
         self.native = {c.name: c.image_size for c in rig}
         cams = []
@@ -357,19 +378,28 @@ class PeoplePipeline:
             else list(estimator)
         if not self.estimators:
             raise InputDataError("PeoplePipeline needs at least one pose estimator")
+        self.top_down = list(top_down)
+        if cfg.keypoints == "movenet" and len(self.top_down) != len(self.estimators):
+            raise InputDataError(
+                f"keypoints 'movenet' needs one top-down estimator per pose estimator "
+                f"({len(self.estimators)}); got {len(self.top_down)}")
+        # box tracks (per view) that association tied to a person: they get crops next frame
+        self._crop_targets: dict[str, set[int]] = {}
         # One estimator per worker thread: ONNX Runtime releases the GIL, so two views'
         # network passes run at once (each session single-threaded, DESIGN.md §4).
         self._pool = ThreadPoolExecutor(len(self.estimators), thread_name_prefix="pose") \
             if len(self.estimators) > 1 else None
         self.trackers = {v: ViewTracker(v, cfg.tracking) for v in self.views}
         self.people = Tracks3D(cfg, look_at_point(cams))
+        self.quality = None if cfg.view_quality is None else ViewQuality(
+            len(cams), N_KEYPOINTS, cfg.view_quality)
         self.depth = dict(depth or {})
         self._clock = clock
         self._frames = 0
         self._last_stamp_s: float | None = None
         self._counters: dict[str, int] = {
             "frames": 0, "skipped": 0, "network_passes": 0, "full_frame_passes": 0,
-            "kcf_updates": 0, "depth_wrong_size": 0}
+            "kcf_updates": 0, "depth_wrong_size": 0, "crops": 0, "crop_failures": 0}
 
     @property
     def counters(self) -> dict[str, int]:
@@ -404,6 +434,27 @@ class PeoplePipeline:
         k = self._frames
         self._frames += 1
         self._last_stamp_s = frame.stamp_s
+        if cfg.keypoints == "movenet":
+            observations, network_views = self._top_down_observations(images, k, stages)
+        else:
+            observations, network_views = self._bottom_up_observations(images, k, stages)
+        observed_ids = [[t.track_id for t in self.trackers[v].tracks] for v in self.views]
+
+        t4 = self._clock()
+        stamp = frame.stamp_s
+        preds = self.people.predict(stamp)
+        groups = associate(self.cameras, observations, preds, cfg.association)
+        if cfg.keypoints == "movenet":
+            self._crop_targets = crop_targets(self.views, groups, observed_ids)
+        t5 = self._clock()
+        stages["association"] = 1e3 * (t5 - t4)
+        return self._fuse(frame, observations, preds, groups, stages, network_views, t5)
+
+    def _bottom_up_observations(self, images: Mapping[str, NDArray[np.uint8]], k: int,
+                                stages: dict[str, float]
+                                ) -> tuple[list[list[Observation]], list[str]]:
+        """Each view's observations from the OpenPose-style network's ROI passes and KCF."""
+        cfg = self.config
         # "alternate": half the views (rounded up) get the network each frame, in turn; the
         # others ride on KCF
         n_views = len(self.views)
@@ -449,14 +500,102 @@ class PeoplePipeline:
             stages["tracking"] += 1e3 * (self._clock() - t1)
             observations.append([Observation(t.keypoints_px, t.confidence)
                                  for t in tr.tracks])
+        return observations, network_views
 
-        t4 = self._clock()
+    def _top_down_observations(self, images: Mapping[str, NDArray[np.uint8]], k: int,
+                               stages: dict[str, float]
+                               ) -> tuple[list[list[Observation]], list[str]]:
+        """Each view's observations from top-down crops of the associated people.
+
+        The finder (full-image passes) and the crops of the boxes as they were after the
+        previous frame run side by side on the workers. Then per view: the finder's people
+        update the box tracks, each crop's keypoints replace its track's, and KCF carries the
+        tracks neither refreshed. A crop that fails (the network raises, the box left the
+        image, too few keypoints) is counted and skipped: its track rides on KCF.
+        """
+        cfg = self.config
+        pose_jobs = [(name, None) for v, name in enumerate(self.views)
+                     if not self.trackers[name].tracks or (k + v) % cfg.full_every == 0]
+        crops = crop_jobs(self.views, {v: self.trackers[v].tracks for v in self.views},
+                          self._crop_targets)
+        dets, poses = self._run_jobs(images, pose_jobs, crops, stages)
+        observations: list[list[Observation]] = []
+        for name in self.views:
+            img = images[name]
+            tr = self.trackers[name]
+            t1 = self._clock()
+            tr.mark_stale()
+            det = dets.get(name)
+            if det is not None:
+                stages["grouping"] += det.timing.grouping_ms
+                self._counters["network_passes"] += 1
+                self._counters["full_frame_passes"] += 1
+                tr.update(img, [(p.keypoints_px, p.confidence) for p in det.poses],
+                          full_frame=True)
+            for job, pose in zip(crops, poses, strict=True):
+                if job.view != name:
+                    continue
+                self._counters["crops"] += 1
+                if pose is None or not tr.refresh(img, job.track_id, pose.keypoints_px,
+                                                  pose.confidence):
+                    self._counters["crop_failures"] += 1
+            self._counters["kcf_updates"] += tr.predict(img, stale_only=True)
+            stages["tracking"] += 1e3 * (self._clock() - t1)
+            observations.append([Observation(t.keypoints_px, t.confidence)
+                                 for t in tr.tracks])
+        return observations, [name for name, _ in pose_jobs]
+
+    def _run_jobs(self, images: Mapping[str, NDArray[np.uint8]],
+                  pose_jobs: Sequence[tuple[str, tuple[float, float, float, float] | None]],
+                  crops: Sequence[CropJob], stages: dict[str, float]
+                  ) -> tuple[dict[str, Detections2D], list[Pose2D | None]]:
+        """Finder passes and crops on the workers (worker k owns estimator k and crop net k)."""
+        costs = [JOB_COST["pose"]] * len(pose_jobs) + [JOB_COST["crop"]] * len(crops)
+        shares = balance(costs, len(self.estimators)) \
+            if self._pool is not None else [list(range(len(costs)))]
+        shares = [s for s in shares if s]
+
+        def run_share(worker: int, share: Sequence[int]
+                      ) -> list[tuple[int, Detections2D | Pose2D | None, float]]:
+            out: list[tuple[int, Detections2D | Pose2D | None, float]] = []
+            for i in share:
+                t0 = self._clock()
+                if i < len(pose_jobs):
+                    name, roi = pose_jobs[i]
+                    out.append((i, self.estimators[worker].estimate(images[name], roi), 0.0))
+                    continue
+                job = crops[i - len(pose_jobs)]
+                try:
+                    pose = self.top_down[worker].estimate(images[job.view], job.box)
+                except (InputDataError, RuntimeError):
+                    pose = None  # a failed crop is a skipped keypoint set, never a crash
+                out.append((i, pose, 1e3 * (self._clock() - t0)))
+            return out
+
+        if self._pool is None or len(shares) < 2:
+            results = run_share(0, shares[0]) if shares else []
+        else:
+            futures = [self._pool.submit(run_share, w, sh) for w, sh in enumerate(shares)]
+            results = [r for f in futures for r in f.result()]
+        dets: dict[str, Detections2D] = {}
+        poses: list[Pose2D | None] = [None] * len(crops)
+        for i, value, ms in results:
+            if i < len(pose_jobs):
+                assert isinstance(value, Detections2D)
+                dets[pose_jobs[i][0]] = value
+                stages["network"] += value.timing.network_ms + value.timing.preprocess_ms
+            else:
+                assert value is None or isinstance(value, Pose2D)
+                poses[i - len(pose_jobs)] = value
+                stages["crops"] += ms
+        return dets, poses
+
+    def _fuse(self, frame: RigFrame, observations: list[list[Observation]],
+              preds: list[TrackPrediction], groups: list[Group], stages: dict[str, float],
+              network_views: Sequence[str], t5: float) -> PeopleResult:
+        """Triangulate each associated group, gate it, fuse it into the 3D tracks."""
+        cfg = self.config
         stamp = frame.stamp_s
-        preds = self.people.predict(stamp)
-        groups = associate(self.cameras, observations, preds, cfg.association)
-        t5 = self._clock()
-        stages["association"] = 1e3 * (t5 - t4)
-
         depth = self._depth_images(frame)
         fused = []
         by_track = {p.track_id: p for p in preds}
@@ -484,7 +623,11 @@ class PeoplePipeline:
             if len(vs) >= 2:
                 uv = np.stack([o.keypoints_px for o in obs])
                 cf = np.stack([o.confidence for o in obs])
+                if self.quality is not None:
+                    cf = cf * self.quality.weights(vs)
                 tri = triangulate([self.cameras[v] for v in vs], uv, cf, cfg.triangulation)
+                if self.quality is not None:
+                    self.quality.update(vs, tri)
             for v, o in zip(vs, obs, strict=True):
                 if self.views[v] in depth:  # keypoints one view sees take the depth map's z
                     tri = fill_from_depth(tri, self.cameras[v], o, depth[self.views[v]],

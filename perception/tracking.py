@@ -173,6 +173,31 @@ class ViewTracker:
             t.keypoints_px = t.keypoints_px + np.array([dx, dy])
         return n
 
+    def mark_stale(self) -> None:
+        """Start a frame: no track is refreshed yet (`predict(stale_only=True)` moves them all)."""
+        for t in self.tracks:
+            t.fresh = False
+
+    def refresh(self, image: NDArray[np.uint8], track_id: int, keypoints_px: FloatArray,
+                confidence: FloatArray) -> bool:
+        """Give a track this image's keypoints of its person (a top-down network's crop).
+
+        The box follows the keypoints and KCF restarts on it (a fraction of a KCF update), so
+        KCF can carry the track from here when a later crop fails. Returns False when the
+        track is gone or the keypoints are too few for a box.
+        """
+        track = next((t for t in self.tracks if t.track_id == track_id), None)
+        box = keypoint_box(keypoints_px, confidence, self.params.pad)
+        if track is None or box is None:
+            return False
+        track.box = box
+        track.keypoints_px = np.array(keypoints_px, dtype=np.float64)
+        track.confidence = np.array(confidence, dtype=np.float64)
+        track.kcf, track.kcf_xy = _make_kcf(kcf_image(image, self.params.kcf_scale), box,
+                                            self.params.kcf_max_patch, self.params.kcf_scale)
+        track.misses, track.fresh, track.kcf_ok = 0, True, True
+        return True
+
     def boxes(self) -> list[Box]:
         """Return the current boxes of all tracks."""
         return [t.box for t in self.tracks]

@@ -78,7 +78,7 @@ def evaluate_cell(config_path: Path, ticks: int = DEFAULT_TICKS,
     from hri.pipeline.config import load_cell_config
     from hri.pipeline.nodes.perception import run_options, warm_up
     from hri.pipeline.nodes.source import RecordingSource
-    from perception.builder import make_estimators
+    from perception.builder import make_estimators, make_top_down
     from perception.people import PeoplePipeline
 
     if ticks < 1:
@@ -102,7 +102,8 @@ def evaluate_cell(config_path: Path, ticks: int = DEFAULT_TICKS,
                           n_views=len(src.rig.names))
     estimators = make_estimators(options)
     warm_up(estimators, cfg.perception)
-    with PeoplePipeline(src.rig, estimators, options.config) as pipe:
+    with PeoplePipeline(src.rig, estimators, options.config,
+                        top_down=make_top_down(options)) as pipe:
         result = score(src.recording, pipe, options,
                        played_frames(src, every, ticks, settle_s), subject="nearest")
     result["views"] = list(src.views)

@@ -23,8 +23,8 @@ import numpy as np
 
 from hri.core.errors import InputDataError
 from hri.core.messages import KEYPOINT_NAMES, Skeleton3D
-from perception.builder import RunOptions, config_json, make_estimators
-from perception.people import PROFILES, SCHEDULES, STAGES, PeoplePipeline
+from perception.builder import RunOptions, config_json, make_estimators, make_top_down
+from perception.people import KEYPOINT_SOURCES, PROFILES, SCHEDULES, STAGES, PeoplePipeline
 from perception.pose.backend import BACKENDS, PRECISIONS
 from perception.recording import TRC_TO_COCO18, Recording, RigFrame, open_recording
 
@@ -92,7 +92,8 @@ def evaluate(recording: str | Path, views: tuple[str, ...] | None, options: RunO
     """Run the pipeline over frames [start, stop) and score the subject (JSON-ready dict)."""
     rec = open_recording(recording, views=views)
     check_reference(rec)
-    with PeoplePipeline(rec.rig, make_estimators(options), options.config, clock=clock) as pipe:
+    with PeoplePipeline(rec.rig, make_estimators(options), options.config, clock=clock,
+                        top_down=make_top_down(options)) as pipe:
         return score(rec, pipe, options, recorded_frames(rec, start, stop), clock, progress)
 
 
@@ -311,6 +312,11 @@ def add_pipeline_arguments(parser: argparse.ArgumentParser) -> None:
                         help="network on every view each frame, or one view per frame")
     parser.add_argument("--full-every", type=int, default=None,
                         help="frames between full-image network passes per view")
+    parser.add_argument("--keypoints", choices=KEYPOINT_SOURCES, default=None,
+                        help="keypoint source: the OpenPose-style network, or MoveNet on "
+                             "a crop of each tracked person")
+    parser.add_argument("--crop-scale", type=float, default=None,
+                        help="MoveNet crop side / the long side of the person's keypoints")
 
 
 def options_from_args(args: argparse.Namespace) -> RunOptions:
@@ -321,9 +327,11 @@ def options_from_args(args: argparse.Namespace) -> RunOptions:
         changes["image_height"] = args.image_height
     if args.input_size is not None:
         changes["input_width"], changes["input_height"] = args.input_size
-    for name in ("flip", "schedule", "full_every"):
+    for name in ("flip", "schedule", "full_every", "keypoints"):
         if getattr(args, name) is not None:
             changes[name] = getattr(args, name)
+    if args.crop_scale is not None:
+        changes["crop"] = replace(base.crop, scale=args.crop_scale)
     return RunOptions(backend=args.backend, precision=args.precision, threads=args.threads,
                       workers=args.workers, config=replace(base, **changes))
 

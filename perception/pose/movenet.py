@@ -247,17 +247,21 @@ class CropParams:
     """How a person's box becomes a crop and which keypoints count.
 
     scale: square side / the long side of the box; min_score: MoveNet's keypoint score below
-    which a keypoint is missing (0.3 is MoveNet's demos' threshold).
+    which a keypoint is missing (0.3 is MoveNet's demos' threshold); min_parts: a crop with
+    fewer keypoints found holds no person (an empty or failed crop).
     """
 
     scale: float = CROP_SCALE
     min_score: float = 0.3
+    min_parts: int = 1
 
     def __post_init__(self) -> None:
         if not (np.isfinite(self.scale) and self.scale > 0):
             raise InputDataError(f"CropParams.scale {self.scale}; accepted: > 0")
         if not 0.0 <= self.min_score < 1.0:
             raise InputDataError(f"CropParams.min_score {self.min_score}; accepted: [0, 1)")
+        if not 1 <= self.min_parts <= N_PARTS:
+            raise InputDataError(f"CropParams.min_parts {self.min_parts}; accepted: 1..{N_PARTS}")
 
 
 class TopDownEstimator:
@@ -271,8 +275,9 @@ class TopDownEstimator:
                  box_xyxy: tuple[float, float, float, float]) -> Pose2D | None:
         """Return the person in box (x0, y0, x1, y1) [px] of image (H, W, 3) uint8 BGR.
 
-        Returns None when no keypoint scores min_score; raises InputDataError for a bad image
-        or a box that does not overlap it (the caller counts and skips those).
+        Returns None when fewer than min_parts keypoints score min_score; raises
+        InputDataError for a bad image or a box that does not overlap it (the caller counts
+        and skips those).
         """
         image = check_image(image_bgr)
         crop = SquareCrop.around(box_xyxy, self.params.scale)
@@ -280,6 +285,6 @@ class TopDownEstimator:
         raw = self.net.infer(cv2.cvtColor(patch, cv2.COLOR_BGR2RGB))
         keypoints, confidence = to_coco18(raw, crop, (image.shape[1], image.shape[0]),
                                           self.params.min_score)
-        if not (confidence > 0).any():
+        if int((confidence > 0).sum()) < self.params.min_parts:
             return None
         return Pose2D(keypoints, confidence, float(confidence[confidence > 0].mean()))

@@ -46,7 +46,7 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
 
     from hri.evaluation.bench.machine import precision_used
     from hri.evaluation.perception import options_from_args
-    from perception.builder import config_json, make_estimators
+    from perception.builder import config_json, make_estimators, make_top_down
     from perception.people import STAGES, PeoplePipeline
     from perception.recording import RigFrame, open_recording
 
@@ -54,7 +54,8 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     views = tuple(v.strip() for v in args.views.split(","))
     rec = open_recording(args.recording, views=views)
     estimators = make_estimators(options)
-    pipe = PeoplePipeline(rec.rig, estimators, options.config)
+    top_down = make_top_down(options)
+    pipe = PeoplePipeline(rec.rig, estimators, options.config, top_down=top_down)
     # decode and resample up front; the pipeline accepts frames already at working size
     import cv2
 
@@ -71,7 +72,8 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     for f in frames[: args.warmup]:
         pipe.step(f)
     pipe.close()
-    pipe = PeoplePipeline(rec.rig, estimators, options.config)  # fresh state, warm ORT
+    # fresh state, warm networks
+    pipe = PeoplePipeline(rec.rig, estimators, options.config, top_down=top_down)
 
     latency: list[float] = []
     stages: dict[str, list[float]] = {s: [] for s in STAGES}

@@ -121,7 +121,7 @@ class TrackingDetector(Detector):
     makes_skeletons = True
 
     def __init__(self, cfg: PerceptionConfig, rig: Rig, frame_rate_hz: float = 60.0) -> None:
-        from perception.builder import make_estimators
+        from perception.builder import make_estimators, make_top_down
         from perception.people import PeoplePipeline
 
         # At a decimated rate (every n-th frame) a keypoint's updates are n frames apart;
@@ -130,7 +130,8 @@ class TrackingDetector(Detector):
         options = run_options(cfg, frame_gap_s=gap_s, n_views=len(rig.names))
         estimators = make_estimators(options)
         warm_up(estimators, cfg)
-        self.pipeline = PeoplePipeline(rig, estimators, options.config)
+        self.pipeline = PeoplePipeline(rig, estimators, options.config,
+                                       top_down=make_top_down(options))
         self.last: SkeletonSet | None = None
 
     def detect(self, item: SourceItem) -> dict[str, ViewKeypoints]:
