@@ -69,11 +69,11 @@ class PeopleConfig:
     input_width/input_height: the largest network input [px], multiples of 8;
     input_step: the network input of a crop is rounded up to multiples of this [px] (few
     distinct shapes: bounded runtime caches, no recompilation stalls);
-    keypoints: where each view's keypoints of a person come from: "openpose" — the
-    OpenPose-style network on the region of the boxes (its passes follow `schedule`);
-    "movenet" — a top-down crop of each associated person through MoveNet every frame
-    (`perception.topdown`), the OpenPose-style network only finding people (full-image
-    passes every `full_every` frames per view, and in a view without tracks);
+    keypoints: where each view's keypoints of a person come from: "movenet" — a top-down
+    crop of each associated person through MoveNet every frame (`perception.topdown`), the
+    OpenPose-style network only finding people (full-image passes every `full_every` frames
+    per view, and in a view without tracks); "openpose" — the OpenPose-style network on the
+    region of the boxes (its passes follow `schedule`);
     crop: the top-down crops' settings;
     view_quality: weigh each view's keypoints by their measured residuals against the other
     views (`perception.view_quality`; with three views or more), None = equal weights;
@@ -90,7 +90,10 @@ class PeopleConfig:
     (`BONES`);
     reach_gate: drop a keypoint farther from the person's other keypoints (this frame's and the
     track's prediction) than its limbs can reach (`reach_plausible`);
-    fix_left_right: swap a view's left/right limb labels when the swap fits the track better;
+    fix_left_right: swap a view's left/right limb labels when the swap fits the track better
+    (for the OpenPose-style network, whose labels flip on people seen from behind; MoveNet's
+    do not, and fitting them to a track started from the finder's keypoints kept the finder's
+    swap alive);
     fragment_gate_px: a tracked person's missing parts are taken from other (untracked)
     detections of the view within this distance [px] of the track's prediction (0 = off);
     depth_rel_std: relative std of a depth-map value (for keypoints placed by depth);
@@ -101,9 +104,9 @@ class PeopleConfig:
     input_width: int = 208
     input_height: int = 368
     input_step: int = 32
-    keypoints: KeypointSource = "openpose"
+    keypoints: KeypointSource = "movenet"
     crop: CropParams = field(default_factory=lambda: CropParams(min_parts=6))
-    view_quality: ViewQualityParams | None = None
+    view_quality: ViewQualityParams | None = field(default_factory=ViewQualityParams)
     flip: bool = False
     schedule: Schedule = "alternate"
     full_every: int = 30
@@ -113,7 +116,7 @@ class PeopleConfig:
     max_body_radius_m: float = 1.2
     bone_gate: bool = True
     reach_gate: bool = True
-    fix_left_right: bool = True
+    fix_left_right: bool = False
     fragment_gate_px: float = 12.0
     depth_rel_std: float = 0.02
     lost_s: float = 0.5
@@ -121,10 +124,10 @@ class PeopleConfig:
     reid_m: float = 0.8
     tracking: TrackingParams = field(default_factory=TrackingParams)
     association: AssociationParams = field(default_factory=AssociationParams)
-    # At 480 px high a 10 px reprojection gate is about 8 cm at 4 m; a tighter gate rejects
-    # views that merely disagree by the 2D noise (results/archive/LOG.md has the measurements).
+    # At 480 px high a 6 px reprojection gate is about 5 cm at 4 m (MoveNet's keypoints; the
+    # OpenPose-style network's noisier ones need 10 px, PROFILES["openpose"]).
     triangulation: TriangulationParams = field(
-        default_factory=lambda: TriangulationParams(max_reproj_px=10.0, sigma_px=3.0))
+        default_factory=lambda: TriangulationParams(max_reproj_px=6.0, sigma_px=3.0))
     kalman: KalmanParams = field(default_factory=KalmanParams)
 
     def __post_init__(self) -> None:
@@ -138,19 +141,22 @@ class PeopleConfig:
                                  "min_views_new >= 2 are required")
 
 
-ProfileName = Literal["fast", "accurate"]
-# Two measured operating points of the same network (README performance table):
-# fast: one view's network pass per frame in turn at 208x368 — the rate;
-# accurate: every view each frame at 288x512 with flip averaging — the accuracy (4x the cost).
+ProfileName = Literal["fast", "openpose", "accurate"]
+# Measured operating points (README performance table):
+# fast: MoveNet crops of each tracked person, the OpenPose-style network finding people;
+# openpose: that network's own keypoints, one view's pass per frame in turn at 208x368;
+# accurate: that network on every view each frame at 288x512 with flip averaging (4x the cost).
+_OPENPOSE = PeopleConfig(keypoints="openpose", view_quality=None, fix_left_right=True,
+                         triangulation=TriangulationParams(max_reproj_px=10.0, sigma_px=3.0))
 PROFILES: dict[ProfileName, PeopleConfig] = {
     "fast": PeopleConfig(),
+    "openpose": _OPENPOSE,
     # every view each frame: a box may miss twice as many network passes for the same time
     # its sharper 2D keypoints keep the 6 px gate: at 10 px it adds keypoints at 40.0 mm
     # median (p90 112.7) against 39.0 (p90 101.9) with 6 px (Balancing, cam01+cam04)
-    "accurate": PeopleConfig(input_width=288, input_height=512, flip=True, schedule="all",
-                             tracking=TrackingParams(max_misses=10),
-                             triangulation=TriangulationParams(max_reproj_px=6.0,
-                                                               sigma_px=3.0)),
+    "accurate": replace(_OPENPOSE, input_width=288, input_height=512, flip=True,
+                        schedule="all", tracking=TrackingParams(max_misses=10),
+                        triangulation=TriangulationParams(max_reproj_px=6.0, sigma_px=3.0)),
 }
 
 
@@ -536,9 +542,10 @@ class PeoplePipeline:
                 if job.view != name:
                     continue
                 self._counters["crops"] += 1
-                if pose is None or not tr.refresh(img, job.track_id, pose.keypoints_px,
-                                                  pose.confidence):
+                if pose is None:
                     self._counters["crop_failures"] += 1
+                else:  # (a track the finder's pass just dropped takes no keypoints)
+                    tr.refresh(img, job.track_id, pose.keypoints_px, pose.confidence)
             self._counters["kcf_updates"] += tr.predict(img, stale_only=True)
             stages["tracking"] += 1e3 * (self._clock() - t1)
             observations.append([Observation(t.keypoints_px, t.confidence)

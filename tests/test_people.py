@@ -17,6 +17,7 @@ from perception.builder import RunOptions, make_estimators
 from perception.calibration import CameraModel
 from perception.people import (
     BONES,
+    PROFILES,
     REACH_M,
     PeopleConfig,
     PeoplePipeline,
@@ -44,7 +45,8 @@ def real_frames() -> list[RigFrame]:
 @pytest.fixture(scope="module")
 def pipeline_and_results(real_frames: list[RigFrame]) -> tuple[PeoplePipeline, list[PeopleResult]]:
     rec = open_recording(REC, views=VIEWS)
-    opts = RunOptions(threads=1, workers=2)
+    # the OpenPose-style network's own keypoints (MoveNet crops: tests/test_topdown.py)
+    opts = RunOptions(threads=1, workers=2, config=PROFILES["openpose"])
     with PeoplePipeline(rec.rig, make_estimators(opts), opts.config) as pipe:
         results = [pipe.step(f) for f in real_frames]
     return pipe, results

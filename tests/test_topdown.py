@@ -20,7 +20,7 @@ from perception.tracking import BoxTrack
 
 ROOT = Path(__file__).resolve().parents[1]
 REC = ROOT / "datasets" / "pose2sim_balancing"
-MOVENET = replace(PROFILES["fast"], keypoints="movenet", fix_left_right=False)
+MOVENET = PROFILES["fast"]
 
 
 def run(views: tuple[str, ...], frames: list[RigFrame], config: PeopleConfig = MOVENET,
@@ -170,3 +170,23 @@ def test_jobs_are_balanced_longest_first() -> None:
     assert max(loads) <= 3.0
     assert balance([1.0, 1.0], 1) == [[0, 1]]
     assert sorted(i for s in balance([1.0] * 5, 3) for i in s) == [0, 1, 2, 3, 4]
+
+
+def test_the_cell_config_picks_the_keypoint_source() -> None:
+    from hri.core.errors import ConfigError
+    from hri.pipeline.config import PerceptionConfig, from_mapping
+    from hri.pipeline.nodes.perception import run_options
+    from perception.people import KEYPOINT_SOURCES
+
+    # one default: the cell's is the pipeline's
+    assert PerceptionConfig().keypoints == PeopleConfig().keypoints == "movenet"
+    cfg = from_mapping({"perception": {"keypoints": "openpose"}})
+    assert cfg.perception.keypoints == "openpose"
+    people = run_options(cfg.perception).config
+    assert people.keypoints == "openpose" and people.fix_left_right
+    assert people.triangulation == PROFILES["openpose"].triangulation
+    assert run_options(PerceptionConfig()).config.keypoints == "movenet"
+    with pytest.raises(ConfigError, match=r"\[perception\].keypoints is 'blazepose'; accepted: "
+                                          "'movenet', 'openpose'"):
+        from_mapping({"perception": {"keypoints": "blazepose"}})
+    assert set(KEYPOINT_SOURCES) == {"movenet", "openpose"}

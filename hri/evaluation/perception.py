@@ -24,7 +24,7 @@ import numpy as np
 from hri.core.errors import InputDataError
 from hri.core.messages import KEYPOINT_NAMES, Skeleton3D
 from perception.builder import RunOptions, config_json, make_estimators, make_top_down
-from perception.people import KEYPOINT_SOURCES, PROFILES, SCHEDULES, STAGES, PeoplePipeline
+from perception.people import PROFILES, SCHEDULES, STAGES, PeoplePipeline
 from perception.pose.backend import BACKENDS, PRECISIONS
 from perception.recording import TRC_TO_COCO18, Recording, RigFrame, open_recording
 
@@ -294,7 +294,9 @@ def add_pipeline_arguments(parser: argparse.ArgumentParser) -> None:
     """
     r = RunOptions()
     parser.add_argument("--profile", choices=tuple(PROFILES), default="fast",
-                        help="operating point: fast (rate) or accurate (4x network cost)")
+                        help="operating point: fast (MoveNet crops), openpose (the "
+                             "OpenPose-style network's own keypoints) or accurate (that "
+                             "network at 288x512 with flip, 4x its cost)")
     parser.add_argument("--backend", choices=BACKENDS, default=r.backend)
     parser.add_argument("--precision", choices=PRECISIONS, default=r.precision,
                         help="OpenVINO inference precision (bf16 where the CPU has it)")
@@ -312,11 +314,6 @@ def add_pipeline_arguments(parser: argparse.ArgumentParser) -> None:
                         help="network on every view each frame, or one view per frame")
     parser.add_argument("--full-every", type=int, default=None,
                         help="frames between full-image network passes per view")
-    parser.add_argument("--keypoints", choices=KEYPOINT_SOURCES, default=None,
-                        help="keypoint source: the OpenPose-style network, or MoveNet on "
-                             "a crop of each tracked person")
-    parser.add_argument("--crop-scale", type=float, default=None,
-                        help="MoveNet crop side / the long side of the person's keypoints")
 
 
 def options_from_args(args: argparse.Namespace) -> RunOptions:
@@ -327,11 +324,9 @@ def options_from_args(args: argparse.Namespace) -> RunOptions:
         changes["image_height"] = args.image_height
     if args.input_size is not None:
         changes["input_width"], changes["input_height"] = args.input_size
-    for name in ("flip", "schedule", "full_every", "keypoints"):
+    for name in ("flip", "schedule", "full_every"):
         if getattr(args, name) is not None:
             changes[name] = getattr(args, name)
-    if args.crop_scale is not None:
-        changes["crop"] = replace(base.crop, scale=args.crop_scale)
     return RunOptions(backend=args.backend, precision=args.precision, threads=args.threads,
                       workers=args.workers, config=replace(base, **changes))
 

@@ -40,6 +40,8 @@ RestartPolicy = Literal["always", "on-failure", "never"]
 UncertaintySource = Literal["profile", "reported"]
 Schedule = Literal["alternate", "all"]
 """`perception.people.SCHEDULES` (not imported: the config must load without perception)."""
+KeypointSource = Literal["movenet", "openpose"]
+"""`perception.people.KEYPOINT_SOURCES` (not imported, as `Schedule`)."""
 NodeName = Literal["perception", "safety", "controller", "simulation", "recorder", "ros2"]
 TaskKind = Literal["blocks", "waypoints"]
 NODE_NAMES: tuple[NodeName, ...] = get_args(NodeName)
@@ -216,6 +218,10 @@ class PerceptionConfig:
     schedule`): ``alternate`` runs the network on half of the views each frame (KCF bridges
     the others), ``all`` on every view each frame (twice the network passes; at a decimated
     rate the alternate schedule leaves each view's keypoints a whole extra period old).
+    keypoints: where the ``people`` stage's keypoints come from: ``movenet`` — a top-down
+    crop of each tracked person through MoveNet Thunder (the default operating point,
+    `perception.people.PeopleConfig()`), ``openpose`` — the OpenPose-style network itself
+    (the previous operating point, `perception.people.PROFILES["openpose"]`).
 
     The defaults are the demo cell's (``configs/cell.toml``: 4 views at 10 Hz on quarter-size
     frames); what the cell does not set comes from the tracking stage's own defaults
@@ -232,6 +238,7 @@ class PerceptionConfig:
     kalman_accel_std: float = 1.0
     kalman_max_age_gaps: float = 5.0
     schedule: Schedule = "all"
+    keypoints: KeypointSource = "movenet"
 
 
 @dataclass(frozen=True)
@@ -494,7 +501,8 @@ def _source(t: Mapping[str, Any], base: Path) -> SourceConfig:
 def _perception(t: Mapping[str, Any]) -> PerceptionConfig:
     w = "[perception]"
     _unknown(t, {"detector", "views", "every", "input_width", "input_height", "threads",
-                 "min_views", "kalman_accel_std", "kalman_max_age_gaps", "schedule"}, w)
+                 "min_views", "kalman_accel_std", "kalman_max_age_gaps", "schedule",
+                 "keypoints"}, w)
     d = PerceptionConfig()
     size = []
     for key, default in (("input_width", d.input_width), ("input_height", d.input_height)):
@@ -516,7 +524,8 @@ def _perception(t: Mapping[str, Any]) -> PerceptionConfig:
                                  low_open=True, high=100.0),
         kalman_max_age_gaps=_number(t, "kalman_max_age_gaps", w, d.kalman_max_age_gaps,
                                     low=1.0, high=20.0),
-        schedule=_choice(t, "schedule", w, d.schedule, get_args(Schedule)))
+        schedule=_choice(t, "schedule", w, d.schedule, get_args(Schedule)),
+        keypoints=_choice(t, "keypoints", w, d.keypoints, get_args(KeypointSource)))
 
 
 def _safety(t: Mapping[str, Any], base: Path) -> SafetyConfig:

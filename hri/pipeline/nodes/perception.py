@@ -172,7 +172,8 @@ def run_options(cfg: PerceptionConfig, frame_gap_s: float | None = None,
     input, the threads per worker and, at a decimated rate (``frame_gap_s`` [s] between the
     frames perception sees), how long tracks and keypoints outlive a gap. Frames arrive at
     the source's scale already, so they are not resampled again (``image_height`` 0); the cell
-    also sets the network schedule.
+    also sets the network schedule and the keypoint source (``openpose`` starts from the
+    previous operating point, `perception.people.PROFILES["openpose"]`).
 
     Workers: at least one per view (``n_views``). The tracking stage hands a frame's network
     passes (at most one per view) to its estimators in turn; with fewer estimators than passes
@@ -182,9 +183,11 @@ def run_options(cfg: PerceptionConfig, frame_gap_s: float | None = None,
     from dataclasses import replace
 
     from perception.builder import RunOptions
+    from perception.people import PROFILES
 
     base = RunOptions()
-    people = replace(base.config, image_height=0, input_width=cfg.input_width,
+    people = replace(PROFILES["openpose"] if cfg.keypoints == "openpose" else base.config,
+                     image_height=0, input_width=cfg.input_width,
                      input_height=cfg.input_height, schedule=cfg.schedule)
     if frame_gap_s is not None:
         people = replace(people, lost_s=max(people.lost_s, 3 * frame_gap_s),
