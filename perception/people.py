@@ -514,23 +514,37 @@ class PeoplePipeline:
         """Each view's observations from top-down crops of the associated people.
 
         The finder (full-image passes) and the crops of the boxes as they were after the
-        previous frame run side by side on the workers. Then per view: the finder's people
-        update the box tracks, each crop's keypoints replace its track's, and KCF carries the
-        tracks neither refreshed. A crop that fails (the network raises, the box left the
-        image, too few keypoints) is counted and skipped: its track rides on KCF.
+        previous frame run side by side on the workers, while KCF carries the other tracks of
+        the views the finder skips. Then per view: the finder's people update the box tracks,
+        each crop's keypoints replace its track's, and KCF carries the tracks still stale. A
+        crop that fails (the network raises, the box left the image, too few keypoints) is
+        counted and skipped: its track rides on KCF.
         """
         cfg = self.config
         pose_jobs = [(name, None) for v, name in enumerate(self.views)
                      if not self.trackers[name].tracks or (k + v) % cfg.full_every == 0]
         crops = crop_jobs(self.views, {v: self.trackers[v].tracks for v in self.views},
                           self._crop_targets)
-        dets, poses = self._run_jobs(images, pose_jobs, crops, stages)
+        finder_views = {name for name, _ in pose_jobs}
+        cropped = {v: {j.track_id for j in crops if j.view == v} for v in self.views}
+        moved: dict[str, set[int]] = {v: set() for v in self.views}
+
+        def carry_others() -> None:
+            for name in self.views:
+                if name in finder_views:
+                    continue
+                t0 = self._clock()
+                tr = self.trackers[name]
+                moved[name] = {t.track_id for t in tr.tracks} - cropped[name]
+                self._counters["kcf_updates"] += tr.carry(images[name], moved[name])
+                stages["tracking"] += 1e3 * (self._clock() - t0)
+
+        dets, poses = self._run_jobs(images, pose_jobs, crops, stages, meanwhile=carry_others)
         observations: list[list[Observation]] = []
         for name in self.views:
             img = images[name]
             tr = self.trackers[name]
             t1 = self._clock()
-            tr.mark_stale()
             det = dets.get(name)
             if det is not None:
                 stages["grouping"] += det.timing.grouping_ms
@@ -544,9 +558,14 @@ class PeoplePipeline:
                 self._counters["crops"] += 1
                 if pose is None:
                     self._counters["crop_failures"] += 1
-                else:  # (a track the finder's pass just dropped takes no keypoints)
-                    tr.refresh(img, job.track_id, pose.keypoints_px, pose.confidence)
-            self._counters["kcf_updates"] += tr.predict(img, stale_only=True)
+                # (a track the finder's pass just dropped takes no keypoints)
+                elif tr.refresh(img, job.track_id, pose.keypoints_px, pose.confidence):
+                    moved[name].add(job.track_id)
+            if det is None:  # the finder's pass re-placed the tracks it matched
+                stale = {t.track_id for t in tr.tracks} - moved[name]
+            else:
+                stale = {t.track_id for t in tr.tracks if not t.fresh} - moved[name]
+            self._counters["kcf_updates"] += tr.carry(img, stale)
             stages["tracking"] += 1e3 * (self._clock() - t1)
             observations.append([Observation(t.keypoints_px, t.confidence)
                                  for t in tr.tracks])
@@ -554,9 +573,13 @@ class PeoplePipeline:
 
     def _run_jobs(self, images: Mapping[str, NDArray[np.uint8]],
                   pose_jobs: Sequence[tuple[str, tuple[float, float, float, float] | None]],
-                  crops: Sequence[CropJob], stages: dict[str, float]
+                  crops: Sequence[CropJob], stages: dict[str, float],
+                  meanwhile: Callable[[], None] = lambda: None
                   ) -> tuple[dict[str, Detections2D], list[Pose2D | None]]:
-        """Finder passes and crops on the workers (worker k owns estimator k and crop net k)."""
+        """Finder passes and crops on the workers (worker k owns estimator k and crop net k).
+
+        meanwhile: work for this thread while the workers run (it must not touch them).
+        """
         costs = [JOB_COST["pose"]] * len(pose_jobs) + [JOB_COST["crop"]] * len(crops)
         shares = balance(costs, len(self.estimators)) \
             if self._pool is not None else [list(range(len(costs)))]
@@ -580,9 +603,11 @@ class PeoplePipeline:
             return out
 
         if self._pool is None or len(shares) < 2:
+            meanwhile()
             results = run_share(0, shares[0]) if shares else []
         else:
             futures = [self._pool.submit(run_share, w, sh) for w, sh in enumerate(shares)]
+            meanwhile()
             results = [r for f in futures for r in f.result()]
         dets: dict[str, Detections2D] = {}
         poses: list[Pose2D | None] = [None] * len(crops)

@@ -151,11 +151,16 @@ class ViewTracker:
         stale_only: only the tracks this image's network pass did not refresh (a KCF update
         costs milliseconds; a refreshed box needs none). Returns the number of KCF updates.
         """
+        return self.carry(image, {t.track_id for t in self.tracks
+                                  if not (stale_only and t.fresh)})
+
+    def carry(self, image: NDArray[np.uint8], track_ids: set[int]) -> int:
+        """Move the boxes of these tracks with KCF to this image (see `predict`)."""
         n = 0
         scale = self.params.kcf_scale
         small: NDArray[np.uint8] | None = None
         for t in self.tracks:
-            if stale_only and t.fresh:
+            if t.track_id not in track_ids:
                 continue
             n += 1
             t.fresh = False
@@ -172,11 +177,6 @@ class ViewTracker:
             t.box = (old[0] + dx, old[1] + dy, old[2] + dx, old[3] + dy)
             t.keypoints_px = t.keypoints_px + np.array([dx, dy])
         return n
-
-    def mark_stale(self) -> None:
-        """Start a frame: no track is refreshed yet (`predict(stale_only=True)` moves them all)."""
-        for t in self.tracks:
-            t.fresh = False
 
     def refresh(self, image: NDArray[np.uint8], track_id: int, keypoints_px: FloatArray,
                 confidence: FloatArray) -> bool:

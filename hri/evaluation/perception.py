@@ -349,7 +349,8 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     result = evaluate(args.recording, views, options_from_args(args), start=args.start,
                       stop=stop)
     m = result["mpjpe_mm"]["median"]
-    target = 40.0 if len(result["views"]) == 2 else 25.0 if len(result["views"]) >= 4 else None
+    # issue 14's targets: two views 35 mm, four views 33 mm (more views must not be worse)
+    target = 35.0 if len(result["views"]) == 2 else 33.0 if len(result["views"]) >= 4 else None
     result["targets"] = {
         "mpjpe_median_mm": target,
         "mpjpe_met": None if target is None or m is None else bool(m <= target),

@@ -57,6 +57,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="the tracking stage's network schedule (default alternate: one "
                              "network pass per frame for two views; the demo cell runs 'all' "
                              "at 10 Hz)")
+    parser.add_argument("--keypoints", choices=("movenet", "openpose"), default=None,
+                        help="the tracking stage's keypoint source (default: the cell's)")
     parser.add_argument("--warmup-s", type=float, default=2.0,
                         help="run time before measuring (network and caches warm up)")
     parser.add_argument("--mode", choices=("processes", "threads"), default="processes",
@@ -78,6 +80,8 @@ def bench_config(args: argparse.Namespace) -> Any:
                    every=max(1, round(60.0 / args.rate_hz)), schedule=args.schedule)
     if args.threads is not None:
         perc = replace(perc, threads=args.threads)
+    if args.keypoints is not None:
+        perc = replace(perc, keypoints=args.keypoints)
     return replace(cfg, perception=perc)
 
 
@@ -352,6 +356,7 @@ def _report(args: argparse.Namespace, marks: Marks, delivered: int, dropped: int
         "load_average_1min": os.getloadavg()[0], "cpu_count": os.cpu_count(),
         "mode": args.mode, "input_hz": input_hz, "views": list(cfg.perception.views),
         "detector": args.detector, "threads_per_worker": cfg.perception.threads,
+        "keypoints": cfg.perception.keypoints,
         "control_period_ms": T * 1e3, "arm_phase": arm_phase, "target_p99_ms": 100.0,
         "met": bool(lat["p99"] <= 100.0),
     }

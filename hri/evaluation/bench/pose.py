@@ -18,7 +18,7 @@ import numpy as np
 
 from hri.core.stats import summarize
 
-FRAMES_DIR = Path(__file__).resolve().parents[2] / "tests" / "data" / "pose2sim"
+FRAMES_DIR = Path(__file__).resolve().parents[3] / "tests" / "data" / "pose2sim"
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
