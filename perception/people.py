@@ -1,12 +1,15 @@
 """The per-frame 3D people pipeline: RigFrame → 2D poses per view → tracks → Skeleton3D per person.
 
-Per view: the frame is resampled to the working height (cameras rescaled with it), KCF moves
-the box tracks, and the pose network runs on the region the boxes predict (the whole image
-every `full_every` frames, or when a view has no tracks). With `schedule="alternate"` the
-network sees one view per frame in turn and the other views contribute their KCF-shifted
-keypoints. Across views the people are grouped (reprojection of the 3D tracks first, then
-epipolar geometry), triangulated with outlier rejection (single-view keypoints take depth from
-a depth map when one is given) and fused by a Kalman filter per keypoint into 3D tracks.
+Per view: the frame is resampled to the working height (cameras rescaled with it). With
+MoveNet keypoints (the default), the OpenPose-style network finds people on the whole image
+every `full_every` frames (or when a view has no tracks), KCF carries their boxes, and every
+person association tied to a track gets a square crop through MoveNet each frame
+(`perception.topdown`). With the OpenPose-style network's own keypoints it runs on the region
+the boxes predict instead; with `schedule="alternate"` on one view per frame in turn, the
+other views contributing their KCF-shifted keypoints. Across views the people are grouped
+(reprojection of the 3D tracks first, then epipolar geometry), triangulated with outlier
+rejection and per-view quality weights (single-view keypoints take depth from a depth map
+when one is given) and fused by a Kalman filter per keypoint into 3D tracks.
 
 Identity: a 3D track keeps its id while it is seen; a track unseen for longer than `lost_s`
 stops being published but is remembered for `reid_s`, and a new person appearing within

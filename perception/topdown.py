@@ -20,8 +20,8 @@ from perception.association import Group
 from perception.tracking import Box, BoxTrack
 
 JobKind = Literal["pose", "crop"]
-# Relative cost of a job (a full-image pass of the finder at 208x368 vs a 256x256 crop,
-# measured 35 vs 19 ms in bf16 on one core), for balancing the workers.
+# Relative cost of a job, for balancing the workers: a full-image pass of the finder at
+# 208x368 costs about twice a 256x256 crop (`hri bench pose`).
 JOB_COST: Mapping[JobKind, float] = {"pose": 2.0, "crop": 1.0}
 
 
