@@ -24,8 +24,8 @@ from hri.core.errors import ConfigError, choices
 from hri.core.messages import BodyRegion, SafetyMap
 
 FloatArray = NDArray[np.float64]
-FloorMethod = Literal["ransac", "z"]
-FLOOR_METHODS: tuple[FloorMethod, ...] = ("ransac", "z")
+FloorMethod = Literal["ransac", "z", "none"]
+FLOOR_METHODS: tuple[FloorMethod, ...] = ("ransac", "z", "none")
 MAP_FREE_SPEED = 100.0
 """Value [m/s] of voxels no hitbox limits (the message needs finite values)."""
 _CHUNK = 16384
@@ -153,7 +153,8 @@ class OccupancyParams:
     """Depth-cloud occupancy settings (metres).
 
     voxel_size: down-sampling voxel; floor: "ransac" (largest plane within max_floor_tilt_deg of
-    horizontal, and below floor_z_max) or "z" (drop points below floor_z_max);
+    horizontal, and below floor_z_max), "z" (drop points below floor_z_max) or "none" (a
+    background model removes the floor, `control.safety.occupancy`);
     floor_distance: RANSAC inlier distance, also the band above the plane that is dropped;
     explained_margin: points within a hitbox's or an excluded capsule's radius plus this are
     explained; dbscan_eps / dbscan_min_points: DBSCAN; min_cluster_points: smaller clusters
@@ -183,7 +184,7 @@ class OccupancyParams:
                 raise ConfigError(f"occupancy {name} must be > 0 m, got {getattr(self, name)}")
 
 
-def _near_capsules(pts: FloatArray, p0: FloatArray, p1: FloatArray, radius: FloatArray
+def near_capsules(pts: FloatArray, p0: FloatArray, p1: FloatArray, radius: FloatArray
                    ) -> NDArray[np.bool_]:
     """Return which points lie within some capsule (radius already includes any margin)."""
     near = np.zeros(pts.shape[0], dtype=bool)
@@ -201,6 +202,8 @@ def remove_floor(points: FloatArray, params: OccupancyParams) -> FloatArray:
     import open3d as o3d  # heavy; only the occupancy path needs it
 
     pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    if params.floor == "none":
+        return pts
     keep = pts[:, 2] > params.floor_z_max
     if params.floor == "ransac" and pts.shape[0] >= 3:
         low = pts[pts[:, 2] <= params.floor_z_max + params.floor_distance]
@@ -226,9 +229,7 @@ def occupancy_hitboxes(points_world: FloatArray, people: HitboxArrays, params: O
     """Return UNKNOWN-region capsules for depth points (N, 3) [m, world] nothing else explains.
 
     people: the skeleton hitboxes; exclude_*: other known capsules (robot links, fixtures),
-    (m, 3), (m, 3), (m,). One capsule per DBSCAN cluster: axis along the cluster's principal
-    direction over its extent, radius the largest distance of a point from that axis plus
-    half a voxel.
+    (m, 3), (m, 3), (m,). One capsule per DBSCAN cluster (`cluster_capsules`).
     """
     import open3d as o3d  # heavy; only the occupancy path needs it
 
@@ -241,11 +242,26 @@ def occupancy_hitboxes(points_world: FloatArray, people: HitboxArrays, params: O
     pts = remove_floor(pts, params)
     m = params.explained_margin
     if len(people) and pts.shape[0]:
-        pts = pts[~_near_capsules(pts, people.p0, people.p1, people.radius + m)]
+        pts = pts[~near_capsules(pts, people.p0, people.p1, people.radius + m)]
     if exclude_p0 is not None and exclude_p1 is not None and exclude_radius is not None \
             and pts.shape[0]:
-        pts = pts[~_near_capsules(pts, np.asarray(exclude_p0), np.asarray(exclude_p1),
+        pts = pts[~near_capsules(pts, np.asarray(exclude_p0), np.asarray(exclude_p1),
                                   np.asarray(exclude_radius) + m)]
+    return cluster_capsules(pts, params, stamp_s=stamp_s)
+
+
+def cluster_capsules(points: FloatArray, params: OccupancyParams, *, stamp_s: float,
+                     extra: FloatArray | None = None) -> HitboxArrays:
+    """Return one UNKNOWN capsule per DBSCAN cluster of points (N, 3) [m, world].
+
+    Axis along the cluster's principal direction over its extent, radius the largest distance
+    of a point from that axis plus half a voxel (at least min_radius); clusters smaller than
+    min_cluster_points are noise. extra: (N, k, 3) further points per input point that the
+    capsule of its cluster must also cover (e.g. the unseen stretch behind a depth point).
+    """
+    import open3d as o3d  # heavy; only the occupancy path needs it
+
+    pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
     if pts.shape[0] < params.min_cluster_points:
         return HitboxArrays.empty(stamp_s)
     rest = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(pts))
@@ -253,9 +269,11 @@ def occupancy_hitboxes(points_world: FloatArray, people: HitboxArrays, params: O
                                             print_progress=False))
     p0s, p1s, radii = [], [], []
     for label in range(int(labels.max()) + 1 if labels.size else 0):
-        cluster = pts[labels == label]
-        if cluster.shape[0] < params.min_cluster_points:
+        members = labels == label
+        if int(members.sum()) < params.min_cluster_points:
             continue
+        cluster = pts[members] if extra is None else np.concatenate(
+            [pts[members], np.asarray(extra)[members].reshape(-1, 3)])
         centre = cluster.mean(axis=0)
         _, _, vt = np.linalg.svd(cluster - centre, full_matrices=False)
         axis = vt[0]

@@ -48,12 +48,17 @@ class SceneExtras:
 
     worldbody: children of ``<worldbody>`` (geoms, bodies — a free body needs its own
     ``<freejoint>``); equality: children of ``<equality>`` (e.g. inactive welds a cell switches
-    on and off through :meth:`control.sim.Simulation.set_weld`). Names must not clash with the
-    generated ones (module docstring).
+    on and off through :meth:`control.sim.Simulation.set_weld`); top_level: elements placed
+    before ``<worldbody>`` (``<asset>``, ``<visual>``: textures and materials of a rendered
+    cell); materials: a ``top_level`` material for the generated geoms, keyed ``"floor"``,
+    ``"link"`` (every link) or ``"person"`` (every person capsule). Names must not clash with
+    the generated ones (module docstring).
     """
 
     worldbody: tuple[str, ...] = ()
     equality: tuple[str, ...] = ()
+    top_level: tuple[str, ...] = ()
+    materials: tuple[tuple[str, str], ...] = ()
 
 
 def _num(x: float) -> str:
@@ -102,18 +107,28 @@ def build_mjcf(
             )
     c = chain(robot)
     n = robot.dof
+    mats = dict(extras.materials) if extras is not None else {}
+    unknown = sorted(set(mats) - {"floor", "link", "person"})
+    if unknown:
+        raise ConfigError(f"scene materials for {unknown}; accepted keys: 'floor', 'link', "
+                          "'person'")
+    # A material replaces the colour (its texture is then not tinted, a person not see-through).
+    mat = {k: f' material="{v}"' for k, v in mats.items()}
+    rgba = {k: "" if k in mat else f' rgba="{v}"' for k, v in (
+        ("floor", "0.8 0.8 0.8 1"), ("link", "0.9 0.5 0.1 1"), ("person", "0.2 0.4 0.9 0.6"))}
     lines: list[str] = [
         f'<mujoco model="{robot.name}">',
         '  <compiler angle="radian" autolimits="true"/>',
         f'  <option timestep="{_num(timestep)}" gravity="{_vec(np.array(gravity))}" '
         'integrator="Euler"/>',
+        *("  " + e for e in (extras.top_level if extras is not None else ())),
         "  <worldbody>",
         '    <light name="sun" pos="0 0 4" dir="0 0 -1" directional="true"/>',
     ]
     if floor:
         lines.append(
             f'    <geom name="floor" type="plane" size="5 5 0.1" contype="{FLOOR_BIT}" '
-            f'conaffinity="{ARM_BIT}" rgba="0.8 0.8 0.8 1"/>'
+            f'conaffinity="{ARM_BIT}"{rgba["floor"]}{mat.get("floor", "")}/>'
         )
     lines.append(f'    <site name="frame_0" {_pose_attrs(c.T_world_base)} size="0.01"/>')
     indent = "    "
@@ -131,13 +146,13 @@ def build_mjcf(
         if float(np.linalg.norm(end)) < MIN_SEGMENT:
             lines.append(
                 f'{inner}<geom name="link{i}" type="sphere" size="{_num(j.radius)}" '
-                f'density="{_num(density)}" {collide} rgba="0.9 0.5 0.1 1"/>'
+                f'density="{_num(density)}" {collide}{rgba["link"]}{mat.get("link", "")}/>'
             )
         else:
             lines.append(
                 f'{inner}<geom name="link{i}" type="capsule" fromto="0 0 0 {_vec(end)}" '
                 f'size="{_num(j.radius)}" density="{_num(density)}" {collide} '
-                'rgba="0.9 0.5 0.1 1"/>'
+                f'{rgba["link"]}{mat.get("link", "")}/>'
             )
         lines.append(f'{inner}<site name="frame_{i + 1}" {_pose_attrs(c.S[i])} size="0.01"/>')
         if i == n - 1:
@@ -151,7 +166,7 @@ def build_mjcf(
         lines.append(
             f'    <body name="person{k}" mocap="true" pos="0 0 {_num(PARKED_Z - k)}">'
             f'<geom name="person{k}" type="capsule" size="0.1 0.1" contype="{PERSON_BIT}" '
-            f'conaffinity="{ARM_BIT}" rgba="0.2 0.4 0.9 0.6"/></body>'
+            f'conaffinity="{ARM_BIT}"{rgba["person"]}{mat.get("person", "")}/></body>'
         )
     if extras is not None:
         lines.extend("    " + e for e in extras.worldbody)

@@ -42,6 +42,7 @@ from typing import Literal
 
 import mujoco
 import numpy as np
+from numpy.typing import NDArray
 
 from control.arm.robot import FloatArray, Robot
 from control.sim.mjcf import PARKED_Z, SceneExtras, build_mjcf
@@ -217,6 +218,7 @@ class Simulation:
         self._acc = np.zeros(m.nv)
         self._warnings_seen = 0
         self._synced = False
+        self._renderers: dict[tuple[int, int], mujoco.Renderer] = {}
         self.reset()
 
     # -- lifecycle -------------------------------------------------------------------------------
@@ -233,6 +235,9 @@ class Simulation:
 
     def close(self) -> None:
         """Release MuJoCo's model and data; the object is unusable afterwards."""
+        for r in self._renderers.values():
+            r.close()
+        self._renderers.clear()
         self._model = None
         self._data = None
 
@@ -370,7 +375,7 @@ class Simulation:
         m = self._md()[0]
         i = int(mujoco.mj_name2id(m, kind, name))
         if i < 0:
-            count = {"body": m.nbody, "weld": m.neq}[what]
+            count = {"body": m.nbody, "weld": m.neq, "camera": m.ncam}[what]
             known = [mujoco.mj_id2name(m, kind, k) for k in range(count)]
             raise InputDataError(
                 f"the scene has no {what} named {name!r}; it has {[k for k in known if k]}"
@@ -428,6 +433,26 @@ class Simulation:
         """Whether the named weld equality is switched on."""
         w = self._id(mujoco.mjtObj.mjOBJ_EQUALITY, "weld", name)
         return bool(self._md()[1].eq_active[w])
+
+    # -- cameras ---------------------------------------------------------------------------------
+    def render(self, camera: str, width: int, height: int) -> NDArray[np.uint8]:
+        """RGB image (height, width, 3) of the named MJCF camera in the current state.
+
+        Needs an OpenGL context (headless: ``MUJOCO_GL=egl``); the model's offscreen buffer
+        must be at least width x height (``<visual><global offwidth offheight>``).
+        """
+        m, d = self._md()
+        cam = self._id(mujoco.mjtObj.mjOBJ_CAMERA, "camera", camera)
+        self._sync()
+        renderer = self._renderers.get((width, height))
+        if renderer is None:
+            try:
+                renderer = mujoco.Renderer(m, height, width)
+            except ValueError as e:
+                raise ConfigError(f"cannot render {width}x{height}: {e}") from e
+            self._renderers[(width, height)] = renderer
+        renderer.update_scene(d, cam)
+        return np.asarray(renderer.render(), dtype=np.uint8)
 
     # -- people ----------------------------------------------------------------------------------
     def set_person_capsules(

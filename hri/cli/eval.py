@@ -10,6 +10,7 @@ from hri.cli.family import emit, register_family, run_member
 EVALS: dict[str, str] = {
     "cell": "hri.evaluation.cell",
     "perception": "hri.evaluation.perception",
+    "stereo": "hri.evaluation.stereo",
     "safety": "hri.evaluation.scenarios.evaluate",
 }
 

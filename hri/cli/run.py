@@ -48,6 +48,13 @@ def run(args: argparse.Namespace) -> int:
     if args.check:
         for warning in checked.warnings:
             print(f"warning: {warning}")
+        if cfg.depth.enabled:
+            from hri.pipeline.depth import recording_views
+
+            if cfg.source.kind == "recording":
+                recording_views(cfg)  # the pair must be views of the recording
+            print(f"depth: pair {cfg.depth.left}/{cfg.depth.right}, background "
+                  f"{cfg.depth.background}; missing, late or invalid depth brakes")
         r = cfg.ros2
         ros2 = (f"; ROS 2 domain {r.domain_id} node {r.namespace.rstrip('/')}/{r.node_name} "
                 f"connect {list(r.connect)}, arm state "

@@ -512,16 +512,95 @@ class Heartbeat(_Message):
                 f"{choices(s.name for s in NodeState)}") from None
 
 
-Message = SkeletonSet | HitboxSet | SafetyMap | SpeedLimits | SpeedCommand | ArmState | Heartbeat
+@dataclass(frozen=True, kw_only=True, eq=False)
+class DepthCloud(_Message):
+    """The occupied points of one stereo depth frame, in ``frame_id`` (normally "world").
+
+    points: (N, 3) float32 [m], one per occupied voxel of ``voxel_size`` [m] (voxel
+    down-sampled); viewpoint: (3,) [m] the left rectified camera's centre, where every point's
+    viewing ray starts (what lies behind a point along it is unseen); valid_fraction: share of
+    the pair's pixels with a valid disparity, in [0, 1] (the receiver judges the frame by it);
+    frame_index: the source frame.
+    """
+
+    TYPE_NAME: ClassVar[str] = "DepthCloud"
+
+    stamp_s: float
+    frame_index: int
+    points: Float32Array
+    viewpoint: FloatArray
+    voxel_size: float
+    valid_fraction: float
+    seq: int = 0
+    frame_id: str = "world"
+    schema_version: int = SCHEMA_VERSION
+
+    def __post_init__(self) -> None:
+        self._check_header()
+        _set(self, "frame_index", _check_int("frame_index", self.frame_index))
+        _set(self, "points", _check_array("points", self.points, (None, 3), np.float32))
+        _set(self, "viewpoint", _check_array("viewpoint", self.viewpoint, (3,), np.float64))
+        _set(self, "voxel_size", _check_scalar("voxel_size", self.voxel_size, positive=True))
+        frac = _check_scalar("valid_fraction", self.valid_fraction, minimum=0.0)
+        if frac > 1.0:
+            raise MessageError(f"valid_fraction is {frac}; accepted range is [0, 1]")
+        _set(self, "valid_fraction", frac)
+
+
+@dataclass(frozen=True, kw_only=True, eq=False)
+class Occupancy(_Message):
+    """Occupancy that no skeleton, background or robot link explains, from one depth frame.
+
+    hitboxes: UNKNOWN-region capsules (track_id −1, unmeasured: the ISO 13855 speed bounds
+    them), which the controller guards like a person of unknown speed; voxels: how many
+    unexplained voxels they cover; valid: False when the depth frame could not be judged
+    (too few valid pixels, no background model yet) — then ``hitboxes`` is empty and a cell
+    that declares depth brakes; ``stamp_s`` is the depth frame's camera stamp.
+    """
+
+    TYPE_NAME: ClassVar[str] = "Occupancy"
+
+    stamp_s: float
+    frame_index: int
+    hitboxes: tuple[Hitbox, ...] = ()
+    voxels: int = 0
+    valid: bool = True
+    seq: int = 0
+    frame_id: str = "world"
+    schema_version: int = SCHEMA_VERSION
+
+    def __post_init__(self) -> None:
+        self._check_header()
+        _set(self, "frame_index", _check_int("frame_index", self.frame_index))
+        _set(self, "voxels", _check_int("voxels", self.voxels))
+        if not isinstance(self.valid, bool | np.bool_):
+            raise MessageError(f"valid is {self.valid!r}; a bool is required")
+        _set(self, "valid", bool(self.valid))
+        _set(self, "hitboxes", tuple(self.hitboxes))
+        for h in self.hitboxes:
+            if not isinstance(h, Hitbox):
+                raise MessageError(f"hitboxes must hold Hitbox, got {type(h).__name__}")
+            if h.region != BodyRegion.UNKNOWN or h.measured or h.track_id != -1:
+                raise MessageError(
+                    f"occupancy hitboxes are region UNKNOWN, unmeasured, track_id -1; got "
+                    f"{h.region.name}, measured={h.measured}, track_id={h.track_id}")
+        if not self.valid and self.hitboxes:
+            raise MessageError("an invalid occupancy frame carries no hitboxes; accepted: "
+                               "valid=False with hitboxes=()")
+
+
+Message = (SkeletonSet | HitboxSet | SafetyMap | SpeedLimits | SpeedCommand | ArmState | Heartbeat
+           | DepthCloud | Occupancy)
 """A top-level message (one that is published on its own key)."""
 
 MESSAGE_TYPES: tuple[type[Message], ...] = (
     SkeletonSet, HitboxSet, SafetyMap, SpeedLimits, SpeedCommand, ArmState, Heartbeat,
+    DepthCloud, Occupancy,
 )
 
 __all__ = [
     "KEYPOINT_NAMES", "MESSAGE_TYPES", "N_KEYPOINTS", "REJECT_REASONS", "SCHEMA_VERSION",
-    "ArmState", "BodyRegion", "Heartbeat", "Hitbox", "HitboxSet", "Message", "MessageError",
-    "NodeState", "RejectReason", "SafetyMap", "Skeleton3D", "SkeletonSet", "SpeedCommand",
-    "SpeedLimits", "implied_speed_bound",
+    "ArmState", "BodyRegion", "DepthCloud", "Heartbeat", "Hitbox", "HitboxSet", "Message",
+    "MessageError", "NodeState", "Occupancy", "RejectReason", "SafetyMap", "Skeleton3D",
+    "SkeletonSet", "SpeedCommand", "SpeedLimits", "implied_speed_bound",
 ]

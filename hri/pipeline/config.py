@@ -287,6 +287,52 @@ class SafetyConfig:
 
 
 @dataclass(frozen=True)
+class DepthConfig:
+    """Stereo depth in the loop (`perception.depth`, `control.safety.occupancy`).
+
+    enabled: the cell declares depth — its controller then guards the occupancy no skeleton
+    explains like a person of unknown speed, and brakes when that depth is missing, late
+    (older than ``[safety].max_perception_age_s``) or invalid; a cell without depth runs as
+    before. left, right: the source's rectified stereo views (their calibration a rectified
+    pair, posed in the world like the pose views; they are not pose views and are not shrunk
+    by ``[source].image_scale``); scale: the pair is shrunk by this before SGBM;
+    num_disparities, block_size: SGBM's search range [px at that scale] and window;
+    max_depth_m: farther points are dropped; voxel_m: the cloud's voxel [m].
+
+    background: ``"start"`` — the first ``background_frames`` depth frames are the empty
+    cell (nobody may be in view then; the arm is filtered out) — or the path of a recording
+    of the empty cell (its stereo views, same names). min_valid_fraction: a depth frame with
+    fewer valid pixels is invalid; self_margin_m: the robot's links grow by this in the
+    self-filter; explained_margin_m: the hitboxes grow by this; shadow_m: unknown capsules
+    cover this stretch behind what the camera sees; min_cluster_voxels: smaller clusters are
+    noise; roi_min, roi_max: the monitored box [m, world] (empty: everything in range).
+    """
+
+    enabled: bool = False
+    left: str = ""
+    right: str = ""
+    scale: float = 0.5
+    num_disparities: int = 64
+    block_size: int = 5
+    max_depth_m: float = 6.0
+    voxel_m: float = 0.05
+    background: str = "start"
+    background_frames: int = 5
+    min_valid_fraction: float = 0.2
+    self_margin_m: float = 0.08
+    explained_margin_m: float = 0.05
+    shadow_m: float = 0.3
+    min_cluster_voxels: int = 10
+    roi_min: tuple[float, ...] = ()
+    roi_max: tuple[float, ...] = ()
+
+    @property
+    def views(self) -> tuple[str, ...]:
+        """The stereo views when depth is enabled, else none."""
+        return (self.left, self.right) if self.enabled else ()
+
+
+@dataclass(frozen=True)
 class ControllerConfig:
     """The time-triggered loop: period T [s], physics step h [s], braking fraction of a_max.
 
@@ -447,6 +493,7 @@ class CellConfig:
     source: SourceConfig = field(default_factory=SourceConfig)
     perception: PerceptionConfig = field(default_factory=PerceptionConfig)
     safety: SafetyConfig = field(default_factory=SafetyConfig)
+    depth: DepthConfig = field(default_factory=DepthConfig)
     controller: ControllerConfig = field(default_factory=ControllerConfig)
     robot: RobotConfig = field(default_factory=RobotConfig)
     task: TaskConfig = field(default_factory=TaskConfig)
@@ -461,8 +508,8 @@ class CellConfig:
         return replace(self, source=replace(self.source, kind="recording", path=path))
 
 
-_SECTIONS = {"transport", "source", "perception", "safety", "controller", "robot", "task",
-             "replay", "supervisor", "clock", "ros2"}
+_SECTIONS = {"transport", "source", "perception", "safety", "depth", "controller", "robot",
+             "task", "replay", "supervisor", "clock", "ros2"}
 
 
 def _source(t: Mapping[str, Any], base: Path) -> SourceConfig:
@@ -548,6 +595,53 @@ def _safety(t: Mapping[str, Any], base: Path) -> SafetyConfig:
                  else d.profile),
         max_arm_state_age_s=_number(t, "max_arm_state_age_s", w, d.max_arm_state_age_s,
                                     low=0.0, low_open=True, high=1.0))
+
+
+def _depth(t: Mapping[str, Any], base: Path) -> DepthConfig:
+    w = "[depth]"
+    d = DepthConfig()
+    _unknown(t, set(d.__dataclass_fields__), w)
+    enabled = _bool(t, "enabled", w, d.enabled)
+    left, right = (str(t.get(k, "")) for k in ("left", "right"))
+    if enabled and not (left and right and left != right):
+        raise ConfigError(f"{w}.enabled needs the stereo views: left and right, two different "
+                          f"view names of the source (got left={left!r}, right={right!r})")
+    nd = _integer(t, "num_disparities", w, d.num_disparities, low=16, high=512)
+    if nd % 16:
+        raise ConfigError(f"{w}.num_disparities is {nd}; it must be a multiple of 16")
+    block = _integer(t, "block_size", w, d.block_size, low=1, high=31)
+    if block % 2 == 0:
+        raise ConfigError(f"{w}.block_size is {block}; it must be odd")
+    background = t.get("background", d.background)
+    if not isinstance(background, str) or not background:
+        raise ConfigError(f"{w}.background is {background!r}; accepted: \"start\" or the path "
+                          "of a recording of the empty cell")
+    if background != "start":
+        background = str(_path(background, f"{w}.background", base))
+    roi = [_vector(t, k, w, (), 3) if k in t else () for k in ("roi_min", "roi_max")]
+    if bool(roi[0]) != bool(roi[1]):
+        raise ConfigError(f"{w}.roi_min and roi_max go together; give both or neither")
+    if roi[0] and not all(a < b for a, b in zip(roi[0], roi[1], strict=True)):
+        raise ConfigError(f"{w}.roi_min {list(roi[0])} must lie below roi_max {list(roi[1])} "
+                          "on every axis")
+    return DepthConfig(
+        enabled=enabled, left=left, right=right,
+        scale=_number(t, "scale", w, d.scale, low=0.0, low_open=True, high=1.0),
+        num_disparities=nd, block_size=block,
+        max_depth_m=_number(t, "max_depth_m", w, d.max_depth_m, low=0.5, high=50.0),
+        voxel_m=_number(t, "voxel_m", w, d.voxel_m, low=0.005, high=0.5),
+        background=background,
+        background_frames=_integer(t, "background_frames", w, d.background_frames, low=1,
+                                   high=1000),
+        min_valid_fraction=_number(t, "min_valid_fraction", w, d.min_valid_fraction, low=0.0,
+                                   high=1.0),
+        self_margin_m=_number(t, "self_margin_m", w, d.self_margin_m, low=0.0, high=1.0),
+        explained_margin_m=_number(t, "explained_margin_m", w, d.explained_margin_m, low=0.0,
+                                   high=1.0),
+        shadow_m=_number(t, "shadow_m", w, d.shadow_m, low=0.0, high=2.0),
+        min_cluster_voxels=_integer(t, "min_cluster_voxels", w, d.min_cluster_voxels, low=1,
+                                    high=100_000),
+        roi_min=roi[0], roi_max=roi[1])
 
 
 def _controller(t: Mapping[str, Any]) -> ControllerConfig:
@@ -762,6 +856,7 @@ def from_mapping(raw: Mapping[str, Any], *, base_dir: Path = Path("."),
         source=_source(_table(raw, "source"), base_dir),
         perception=_perception(_table(raw, "perception")),
         safety=_safety(_table(raw, "safety"), base_dir),
+        depth=_depth(_table(raw, "depth"), base_dir),
         controller=_controller(_table(raw, "controller")),
         robot=robot, task=task, replay=_replay(_table(raw, "replay")),
         supervisor=_supervisor(_table(raw, "supervisor")), clock=_clock(_table(raw, "clock")),
@@ -786,7 +881,8 @@ def load_cell_config(path: str | Path) -> CellConfig:
 
 
 __all__ = [
-    "NODE_NAMES", "CellConfig", "ClockConfig", "ControllerConfig", "PerceptionConfig",
-    "ReplayConfig", "RobotConfig", "Ros2Config", "SafetyConfig", "SourceConfig",
-    "SupervisorConfig", "TaskConfig", "check_roles", "from_mapping", "load_cell_config",
+    "NODE_NAMES", "CellConfig", "ClockConfig", "ControllerConfig", "DepthConfig",
+    "PerceptionConfig", "ReplayConfig", "RobotConfig", "Ros2Config", "SafetyConfig",
+    "SourceConfig", "SupervisorConfig", "TaskConfig", "check_roles", "from_mapping",
+    "load_cell_config",
 ]

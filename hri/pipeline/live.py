@@ -32,6 +32,7 @@ from control.tasks.cycle import WaypointCycle
 from hri.core.errors import ConfigError, choices
 from hri.pipeline.cellclock import ClockCheck, join_cell_clock
 from hri.pipeline.config import NODE_NAMES, CellConfig
+from hri.pipeline.depth import make_depth_stage, make_occupancy, pose_rig
 from hri.pipeline.memory import HeapTrimmer, limit_arenas
 from hri.pipeline.nodes.controller import ControllerNode, task_path
 from hri.pipeline.nodes.perception import PerceptionNode, make_detector
@@ -252,9 +253,12 @@ def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
         if on_ready is not None:
             on_ready()
         if name == "perception":
+            rig = scene.source.rig
             det = make_detector(cfg.perception, scene.source.recording, cfg.source.image_scale,
-                                scene.source.rig, scene.source.fps)
-            perception = PerceptionNode(cfg.perception, scene.source.rig, det, node)
+                                pose_rig(cfg, rig), scene.source.fps)
+            perception = PerceptionNode(cfg.perception, rig, det, node,
+                                        depth=make_depth_stage(cfg.depth, rig)
+                                        if cfg.depth.enabled else None)
             frames: Iterator[SourceItem]
             pace: PaceStats | None = None
             camera: CameraSource | None = None
@@ -279,8 +283,11 @@ def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
                     _report_perception(perception, pace, camera)
                     next_report += REPORT_S
             _report_perception(perception, pace, camera)
+            perception.close()
         elif name == "safety":
-            safety = SafetyNode(cfg.safety, params, scene.robot, node, history=HISTORY)
+            safety = SafetyNode(cfg.safety, params, scene.robot, node, history=HISTORY,
+                                occupancy=make_occupancy(cfg.depth, scene.source.rig)
+                                if cfg.depth.enabled else None)
             if on_built is not None:
                 on_built(BuiltNode(name, safety, clock))
             while not stop.is_set():
@@ -290,7 +297,8 @@ def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
             ctl = ControllerNode(scene.robot, cfg.safety, params, node,
                                  path=task_path(scene.robot, task.waypoints, cfg.controller),
                                  history=HISTORY,
-                                 max_arm_state_age_s=cfg.safety.max_arm_state_age_s)
+                                 max_arm_state_age_s=cfg.safety.max_arm_state_age_s,
+                                 depth=cfg.depth.enabled)
             if on_built is not None:
                 on_built(BuiltNode(name, ctl, clock))
             try:
@@ -329,6 +337,9 @@ def _report_perception(perception: PerceptionNode, pace: PaceStats | None,
     extra: dict[str, Any] = {"node": "perception", "frames": c.frames,
                              "skeletons": c.skeletons, "no_subject": c.no_subject,
                              "failures": c.failures, "withheld": c.withheld}
+    if perception.depth is not None:
+        extra.update(depth_frames=c.depth_frames, depth_missing=c.depth_missing,
+                     depth_failures=c.depth_failures)
     if pace is not None:
         extra.update(dropped_stale=pace.dropped_stale, unreadable=pace.unreadable)
     if camera is not None:

@@ -25,11 +25,13 @@ import numpy as np
 
 from control.arm.robot import Robot
 from control.safety.hitboxes import HitboxArrays
+from control.safety.occupancy import OccupancyResult
 from control.sim.oracle import Oracle
 from control.tasks.cycle import WaypointCycle
 from hri.core.errors import HriError
 from hri.core.messages import ArmState
 from hri.pipeline.config import CellConfig
+from hri.pipeline.depth import make_depth_stage, make_occupancy, pose_rig, recording_views
 from hri.pipeline.nodes.controller import ControllerNode, ControlOutcome, task_path
 from hri.pipeline.nodes.perception import PerceptionNode, PerceptionResult, make_detector
 from hri.pipeline.nodes.safety import SafetyNode, safety_params
@@ -63,7 +65,7 @@ class RunSink(Protocol):
         """Subscribe to the cell's messages through ``node``."""
 
     def wait_received(self, sent: Sequence[int], timeout_s: float) -> bool:
-        """Wait until the hitbox sets, heat-maps and arm states sent (counts) were received."""
+        """Wait until the hitbox sets, heat-maps, arm states, occupancy frames sent arrived."""
 
     def on_frame(self, item: SourceItem, result: PerceptionResult) -> None:
         """Receive a source frame and its 2D keypoints / skeletons."""
@@ -74,6 +76,9 @@ class RunSink(Protocol):
     def on_arm(self, now_s: float, state: ArmState, truth: HitboxArrays | None,
                separation_m: float) -> None:
         """Receive the arm's state after a period, with the ground-truth people."""
+
+    def on_unexplained(self, result: OccupancyResult) -> None:
+        """Receive a depth frame's unexplained voxels (a cell with depth)."""
 
 
 @dataclass
@@ -147,9 +152,9 @@ def build_scene(cfg: CellConfig, max_ticks: int | None) -> Scene:
     Without a reference skeleton, ``beside-person`` places the arm beside the people the
     cell's perception sees in the first second (`hri.pipeline.placement`), or refuses.
     """
-    src = RecordingSource(cfg.source.path, views=cfg.perception.views or cfg.source.views,
+    src = RecordingSource(cfg.source.path, views=recording_views(cfg),
                           loop=cfg.source.loop, image_scale=cfg.source.image_scale,
-                          max_ticks=max_ticks)
+                          max_ticks=max_ticks, full_size_views=cfg.depth.views)
     try:
         person: ReferencePerson | None = reference_person(src.recording)
     except HriError:
@@ -199,16 +204,21 @@ def run_replay(cfg: CellConfig, *, max_frames: int | None = None, realtime: bool
     t_start = time.perf_counter()
     with Cell.loopback(cfg.transport.cell) as cell:
         n = cell.nodes
-        perception = PerceptionNode(cfg.perception, scene.source.rig,
+        rig = scene.source.rig
+        perception = PerceptionNode(cfg.perception, rig,
                                     make_detector(cfg.perception, scene.source.recording,
-                                                  cfg.source.image_scale, scene.source.rig,
+                                                  cfg.source.image_scale, pose_rig(cfg, rig),
                                                   scene.source.fps),
-                                    n["perception"])
-        safety = SafetyNode(cfg.safety, params, robot, n["safety"])
+                                    n["perception"],
+                                    depth=make_depth_stage(cfg.depth, rig)
+                                    if cfg.depth.enabled else None)
+        safety = SafetyNode(cfg.safety, params, robot, n["safety"],
+                            occupancy=make_occupancy(cfg.depth, rig)
+                            if cfg.depth.enabled else None)
         controller = ControllerNode(robot, cfg.safety, params, n["controller"],
                                     path=task_path(robot, task.waypoints, cfg.controller),
                                     release_delay_s=cfg.replay.latency_s,
-                                    liveness_timeout_s=None)
+                                    liveness_timeout_s=None, depth=cfg.depth.enabled)
         # The per-region oracle judges against a perfectly informed controller of this cell:
         # T_r = decision hold + control period (no perception latency, no sensing margin).
         oracle = Oracle(replace(params, sensing_z_d=0.0), T_r=2 * T)
@@ -222,6 +232,8 @@ def run_replay(cfg: CellConfig, *, max_frames: int | None = None, realtime: bool
         recorder = sink(scene) if sink is not None else None
         if recorder is not None:
             perception.observers.append(recorder.on_frame)
+            if safety.occupancy is not None:
+                safety.on_occupancy = recorder.on_unexplained
             recorder.subscribe(n["recorder"])
         try:
             for name, ready in (("perception", perception.wait_ready),
@@ -234,9 +246,10 @@ def run_replay(cfg: CellConfig, *, max_frames: int | None = None, realtime: bool
             summary = _drive(cfg, scene, perception, safety, controller, sim, recorder, wall,
                              realtime, progress, hop_timeout)
             if recorder is not None:
-                recorder.wait_received([safety.hitboxes_sent, safety.maps_sent, sim.sent],
-                                       hop_timeout)
+                recorder.wait_received([safety.hitboxes_sent, safety.maps_sent, sim.sent,
+                                        safety.occupancy_sent], hop_timeout)
         finally:
+            perception.close()
             controller.close()
             sim.close()
     summary.wallclock = {
@@ -268,7 +281,8 @@ def _drive(cfg: CellConfig, scene: Scene, perception: PerceptionNode, safety: Sa
     bar = _progress(progress, src.max_ticks)
 
     def cycle(now: float) -> None:
-        if not controller.sync(safety.hitboxes_sent, sim.sent, hop_timeout):
+        if not controller.sync(safety.hitboxes_sent, sim.sent, hop_timeout,
+                               safety.occupancy_sent):
             raise ReplayError(f"controller did not receive its inputs within {hop_timeout} s "
                               f"at play time {now:.3f} s")
         c0 = time.perf_counter()
@@ -311,7 +325,12 @@ def _drive(cfg: CellConfig, scene: Scene, perception: PerceptionNode, safety: Sa
         wall.triangulate.append(result.triangulate_s)
         s0 = time.perf_counter()
         safety.sync(perception.sent, hop_timeout)
-        if not controller.sync(safety.hitboxes_sent, sim.sent, hop_timeout):
+        if perception.depth is not None and not safety.sync_depth(
+                perception.depth_sent, sim.sent, hop_timeout):
+            raise ReplayError(f"depth of frame {item.tick} did not reach the safety node within "
+                              f"{hop_timeout} s")
+        if not controller.sync(safety.hitboxes_sent, sim.sent, hop_timeout,
+                               safety.occupancy_sent):
             raise ReplayError(f"hitboxes of frame {item.tick} did not reach the controller "
                               f"within {hop_timeout} s")
         done = time.perf_counter()
@@ -341,6 +360,12 @@ def _drive(cfg: CellConfig, scene: Scene, perception: PerceptionNode, safety: Sa
                 "perception_no_subject": perception.counters.no_subject,
                 "perception_failures": perception.counters.failures,
                 "perception_withheld": perception.counters.withheld,
+                **({"depth_frames": perception.counters.depth_frames,
+                    "depth_missing": perception.counters.depth_missing,
+                    "depth_failures": perception.counters.depth_failures,
+                    "depth_invalid": safety.depth_counts["invalid"],
+                    "depth_unexplained_frames": safety.depth_counts["unexplained"]}
+                   if perception.depth is not None else {}),
                 "hitboxes_late_dropped": controller.counters.late_dropped,
                 "arm_watchdog_brakes": st.watchdog_brakes,
                 "contact_cycles": st.contact_cycles, "oracle_violations": dict(st.oracle),

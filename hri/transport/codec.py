@@ -36,12 +36,14 @@ from hri.core.messages import (
     SPEED_BOUND_RTOL,
     ArmState,
     BodyRegion,
+    DepthCloud,
     Heartbeat,
     Hitbox,
     HitboxSet,
     Message,
     MessageError,
     NodeState,
+    Occupancy,
     RejectReason,
     SafetyMap,
     Skeleton3D,
@@ -66,7 +68,7 @@ DEFAULT_MAX_BYTES = 16 * 1024 * 1024
 
 TYPE_IDS: dict[type[Message], int] = {
     SkeletonSet: 1, HitboxSet: 2, SafetyMap: 3, SpeedLimits: 4, SpeedCommand: 5, ArmState: 6,
-    Heartbeat: 7,
+    Heartbeat: 7, DepthCloud: 8, Occupancy: 9,
 }
 _TYPES_BY_ID: dict[int, type[Message]] = {v: k for k, v in TYPE_IDS.items()}
 _REGIONS: tuple[BodyRegion, ...] = tuple(sorted(BodyRegion))
@@ -190,10 +192,27 @@ def _enc_heartbeat(w: _Writer, m: Heartbeat) -> None:
     w.u8(int(m.state))
 
 
+def _enc_depth(w: _Writer, m: DepthCloud) -> None:
+    w.text(m.frame_id)
+    w.u64(m.frame_index)
+    w.f64(m.voxel_size)
+    w.f64(m.valid_fraction)
+    w.array(_F64, m.viewpoint)
+    w.array(_F32, m.points)
+
+
+def _enc_occupancy(w: _Writer, m: Occupancy) -> None:
+    w.u64(m.frame_index)
+    w.u64(m.voxels)
+    w.u8(int(m.valid))
+    _enc_hitboxes(w, HitboxSet(stamp_s=m.stamp_s, hitboxes=m.hitboxes, seq=m.seq,
+                               frame_id=m.frame_id))
+
+
 _ENCODERS: dict[type[Message], Callable[[_Writer, Any], None]] = {
     SkeletonSet: _enc_skeletons, HitboxSet: _enc_hitboxes, SafetyMap: _enc_map,
     SpeedLimits: _enc_limits, SpeedCommand: _enc_command, ArmState: _enc_arm,
-    Heartbeat: _enc_heartbeat,
+    Heartbeat: _enc_heartbeat, DepthCloud: _enc_depth, Occupancy: _enc_occupancy,
 }
 
 
@@ -456,10 +475,33 @@ def _dec_heartbeat(r: _Reader, seq: int, stamp_s: float) -> Heartbeat:
                      frame_id=frame_id)
 
 
+def _dec_depth(r: _Reader, seq: int, stamp_s: float) -> DepthCloud:
+    frame_id = r.text("frame_id")
+    frame_index = r.u64("frame_index")
+    voxel = r.f64("voxel_size")
+    frac = r.f64("valid_fraction")
+    viewpoint = r.array("viewpoint", _F64, (3,))
+    points = r.array("points", _F32, (None, 3))
+    return DepthCloud(stamp_s=stamp_s, frame_index=frame_index, points=points,
+                      viewpoint=viewpoint, voxel_size=voxel, valid_fraction=frac, seq=seq,
+                      frame_id=frame_id)
+
+
+def _dec_occupancy(r: _Reader, seq: int, stamp_s: float) -> Occupancy:
+    frame_index = r.u64("frame_index")
+    voxels = r.u64("voxels")
+    valid = r.u8("valid")
+    if valid > 1:
+        raise MessageError(f"Occupancy.valid is {valid}; accepted: 0 or 1", "bad_layout")
+    hb = _dec_hitboxes(r, seq, stamp_s)
+    return Occupancy(stamp_s=stamp_s, frame_index=frame_index, hitboxes=hb.hitboxes,
+                     voxels=voxels, valid=bool(valid), seq=seq, frame_id=hb.frame_id)
+
+
 _DECODERS: dict[type[Message], Callable[[_Reader, int, float], Message]] = {
     SkeletonSet: _dec_skeletons, HitboxSet: _dec_hitboxes, SafetyMap: _dec_map,
     SpeedLimits: _dec_limits, SpeedCommand: _dec_command, ArmState: _dec_arm,
-    Heartbeat: _dec_heartbeat,
+    Heartbeat: _dec_heartbeat, DepthCloud: _dec_depth, Occupancy: _dec_occupancy,
 }
 
 

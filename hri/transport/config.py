@@ -69,6 +69,8 @@ class NodeRole(enum.Enum):
 
 TOPIC_SENDER: dict[Topic, NodeRole] = {
     Topic.SKELETONS: NodeRole.PERCEPTION,
+    Topic.DEPTH: NodeRole.PERCEPTION,
+    Topic.OCCUPANCY: NodeRole.SAFETY,
     Topic.HITBOXES: NodeRole.SAFETY,
     Topic.SAFETY_MAP: NodeRole.SAFETY,
     Topic.SPEED_LIMITS: NodeRole.CONTROLLER,

@@ -8,9 +8,11 @@ import re
 from hri.core.errors import ConfigError
 from hri.core.messages import (
     ArmState,
+    DepthCloud,
     Heartbeat,
     HitboxSet,
     Message,
+    Occupancy,
     SafetyMap,
     SkeletonSet,
     SpeedCommand,
@@ -24,8 +26,10 @@ class Topic(enum.Enum):
     """A published stream; the value is its path below ``hri/<cell>/``."""
 
     SKELETONS = "perception/skeletons"
+    DEPTH = "perception/depth"
     HITBOXES = "safety/hitboxes"
     SAFETY_MAP = "safety/map"
+    OCCUPANCY = "safety/occupancy"
     SPEED_LIMITS = "control/limits"
     COMMAND = "control/command"
     ARM_STATE = "arm/state"
@@ -37,8 +41,10 @@ class Topic(enum.Enum):
 
 TOPIC_TYPES: dict[Topic, type[Message]] = {
     Topic.SKELETONS: SkeletonSet,
+    Topic.DEPTH: DepthCloud,
     Topic.HITBOXES: HitboxSet,
     Topic.SAFETY_MAP: SafetyMap,
+    Topic.OCCUPANCY: Occupancy,
     Topic.SPEED_LIMITS: SpeedLimits,
     Topic.COMMAND: SpeedCommand,
     Topic.ARM_STATE: ArmState,

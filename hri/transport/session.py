@@ -97,6 +97,8 @@ _PRIORITY: dict[Topic, zenoh.Priority] = {
     Topic.HITBOXES: zenoh.Priority.INTERACTIVE_HIGH,
     Topic.SAFETY_MAP: zenoh.Priority.DATA_HIGH,
     Topic.SKELETONS: zenoh.Priority.INTERACTIVE_HIGH,
+    Topic.DEPTH: zenoh.Priority.DATA_HIGH,
+    Topic.OCCUPANCY: zenoh.Priority.INTERACTIVE_HIGH,
     Topic.SPEED_LIMITS: zenoh.Priority.INTERACTIVE_HIGH,
     Topic.HEARTBEAT: zenoh.Priority.DATA,
 }

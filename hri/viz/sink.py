@@ -8,7 +8,10 @@ capsules of the perceived people at their measured size), ``world/people/envelop
 uncertainty-inflated hitboxes the safety node publishes and the controller uses),
 ``world/people/truth``, ``world/heatmap``, ``world/separation``, ``world/cameras/<view>``
 (static calibration), ``cameras/<view>/image``, ``/keypoints`` and ``/limbs``,
-``series/<name>``. One timeline: ``play`` [s]. What is shown first is the blueprint's choice
+``series/<name>``; a cell with depth adds ``world/depth/cloud`` (the stereo pair's voxels),
+``world/depth/unexplained`` (the voxels no skeleton, background or link explains:
+in-process only) and ``world/depth/unknown`` (the UNKNOWN capsules the controller guards).
+One timeline: ``play`` [s]. What is shown first is the blueprint's choice
 (`hri.viz.blueprint`).
 """
 
@@ -33,9 +36,10 @@ from numpy.typing import NDArray
 from control.arm.kinematics import link_segments
 from control.arm.robot import Robot
 from control.safety.hitboxes import HitboxArrays, HitboxModel
+from control.safety.occupancy import OccupancyResult
 from control.safety.pairs import pair_geometry
 from hri.core.errors import ConfigError
-from hri.core.messages import ArmState, BodyRegion, HitboxSet, SafetyMap
+from hri.core.messages import ArmState, BodyRegion, HitboxSet, Occupancy, SafetyMap
 from hri.core.skeleton import TREE_LIMBS
 from hri.pipeline.nodes.controller import ControlOutcome
 from hri.pipeline.nodes.perception import PerceptionResult
@@ -56,6 +60,9 @@ PERSON_COLOURS: tuple[tuple[int, int, int], ...] = (
     (255, 220, 0), (0, 220, 255), (255, 80, 200), (120, 255, 80), (255, 140, 0))
 ENVELOPE_ALPHA = 50
 """Opacity (of 255) of the inflated envelopes, so the measured people show through."""
+
+UNKNOWN_COLOUR = (230, 0, 230)
+"""Depth occupancy no skeleton explains: the colour of the unknown voxels and capsules."""
 
 
 
@@ -129,6 +136,7 @@ class RerunSink:
             node.subscriber(Topic.HITBOXES, callback=self.on_hitboxes),
             node.subscriber(Topic.SAFETY_MAP, callback=self.on_map),
             node.subscriber(Topic.ARM_STATE, callback=self.on_arm_state),
+            node.subscriber(Topic.OCCUPANCY, callback=self.on_occupancy),
         ]
 
     def wait_received(self, sent: Sequence[int], timeout_s: float) -> bool:
@@ -160,6 +168,25 @@ class RerunSink:
         self.rec.log("world/heatmap", self.rr.Points3D(
             centres, radii=np.full(len(idx), msg.voxel_size * 0.3),
             colors=_speed_colours(speed[tuple(idx.T)])))
+
+    def on_occupancy(self, msg: Occupancy) -> None:
+        """Log the UNKNOWN capsules of a depth frame (magenta: guarded like a person)."""
+        self._at(msg.stamp_s)
+        if not msg.hitboxes:
+            self.rec.log("world/depth/unknown", self.rr.Clear(recursive=False))
+            return
+        hb = HitboxArrays.from_message(HitboxSet(stamp_s=msg.stamp_s, hitboxes=msg.hitboxes))
+        length, quat = capsule_pose(hb.p0, hb.p1)
+        self.rec.log("world/depth/unknown", self.rr.Capsules3D(
+            lengths=length, radii=hb.radius, translations=hb.p0, quaternions=quat,
+            colors=[UNKNOWN_COLOUR] * len(hb), labels=["unknown"] * len(hb)))
+
+    def on_unexplained(self, result: OccupancyResult) -> None:
+        """Log the unexplained voxels of a depth frame (the safety node's, in-process)."""
+        self._at(result.hitboxes.stamp_s)
+        v = result.points
+        self.rec.log("world/depth/unexplained", self.rr.Boxes3D(
+            centers=v, half_sizes=np.full((len(v), 3), 0.02), colors=[UNKNOWN_COLOUR] * len(v)))
 
     def on_arm_state(self, msg: ArmState) -> None:
         """Log the arm's link capsules from its measured joints."""
@@ -195,6 +222,11 @@ class RerunSink:
                 pts, radii=max(2.0, size / 250), colors=colours))
             self.rec.log(f"cameras/{name}/limbs", rr.LineStrips2D(
                 strips, radii=max(1.0, size / 500), colors=strip_colours))
+        if result.depth is not None:
+            cloud = result.depth.cloud
+            self.rec.log("world/depth/cloud", rr.Points3D(
+                cloud.points, radii=cloud.voxel_size * 0.25,
+                colors=[(120, 170, 220)] * len(cloud.points)))
         people = result.skeletons.skeletons
         strips3 = [sk.keypoints[[a, b]] for sk in people for a, b in TREE_LIMBS
                    if sk.valid[a] and sk.valid[b]]

@@ -34,12 +34,15 @@ import queue
 import threading
 import time
 from dataclasses import replace
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from hri.core.stats import summarize
 
+DEPTH_CELL = Path(__file__).resolve().parents[3] / "configs" / "depth-cell.toml"
+"""The depth cell ``--depth`` runs (its recording: ``tools/render_stereo_cell.py``)."""
 STAGES = ("frame_age", "perception", "safety", "to_controller", "to_arm")
 
 
@@ -59,20 +62,27 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "at 10 Hz)")
     parser.add_argument("--warmup-s", type=float, default=2.0,
                         help="run time before measuring (network and caches warm up)")
+    parser.add_argument("--depth", action="store_true",
+                        help="the depth cell (configs/depth-cell.toml: the rendered stereo pair "
+                             "beside the views; tools/render_stereo_cell.py builds it): the "
+                             "depth stage in perception, occupancy in safety, the controller's "
+                             "commands then stamped with the older of hitboxes and occupancy")
     parser.add_argument("--mode", choices=("processes", "threads"), default="processes",
                         help="one process per node as the daemon runs them (default), or "
                         "threads of one process")
 
 
 MARKS = ("taken", "perceived", "safety", "released", "applied")
+DEPTH_MARKS = ("occupied",)
+"""With --depth: the safety node published the frame's occupancy."""
 Marks = dict[str, dict[float, float]]
 
 
 def bench_config(args: argparse.Namespace) -> Any:
     """Return the cell configuration measured: defaults with the chosen views, detector, rate."""
-    from hri.pipeline.config import CellConfig
+    from hri.pipeline.config import CellConfig, load_cell_config
 
-    cfg = CellConfig()
+    cfg = (load_cell_config(DEPTH_CELL) if getattr(args, "depth", False) else CellConfig())
     perc = replace(cfg.perception, detector=args.detector,
                    views=tuple(v for v in args.views.split(",") if v),
                    every=max(1, round(60.0 / args.rate_hz)), schedule=args.schedule)
@@ -84,6 +94,11 @@ def bench_config(args: argparse.Namespace) -> Any:
 def run(args: argparse.Namespace) -> dict[str, Any]:
     """Run the pipeline and return latency percentiles and the stage budget."""
     os.environ.setdefault("RERUN_ANALYTICS", "0")
+    if args.depth and args.mode != "processes":
+        from hri.core.errors import ConfigError
+
+        raise ConfigError("--depth runs the nodes as the daemon does; accepted with it: "
+                          "--mode processes")
     if args.mode == "processes":
         return _run_processes(args)
     return _run_threads(args)
@@ -105,6 +120,9 @@ def _attach(built: Any, marks: Marks, measuring: Any) -> None:
         node.on_published = mark("perceived")
     elif built.name == "safety":
         node.on_processed = mark("safety")
+        if node.occupancy is not None:
+            occupied = mark("occupied")
+            node.on_occupancy = lambda res: occupied(res.hitboxes.stamp_s)
     elif built.name == "controller":
         node.on_release = mark("released")
     elif built.name == "simulation":
@@ -120,7 +138,7 @@ def _node_process(name: str, cfg: Any, origin: float, port: int, keys: Any, read
     from hri.pipeline.memory import rss_mib
     from hri.transport.config import loopback_peer
 
-    marks: Marks = {k: {} for k in MARKS}
+    marks: Marks = {k: {} for k in (*MARKS, *DEPTH_MARKS)}
     stop = threading.Event()
     pace: list[Any] = []
     cpu: list[float] = []
@@ -199,7 +217,7 @@ def _run_processes(args: argparse.Namespace) -> dict[str, Any]:
                 proc.join(15.0)
                 if proc.is_alive():
                     proc.kill()
-    marks: Marks = {k: {} for k in MARKS}
+    marks: Marks = {k: {} for k in (*MARKS, *DEPTH_MARKS)}
     cpu: dict[str, float] = {}
     rss: dict[str, float] = {}
     p0 = p1 = None
@@ -333,9 +351,16 @@ def _report(args: argparse.Namespace, marks: Marks, delivered: int, dropped: int
             stages[name].append(value)
     lat = summarize(np.asarray(total) * 1e3)
     T = cfg.controller.period_s
+    depth = None
+    if cfg.depth.enabled:
+        occ = [marks["occupied"][s] - s for s in marks["applied"] if s in marks["occupied"]]
+        o = summarize(np.asarray(occ) * 1e3)
+        depth = {"stamp_to_occupancy_ms": {"p50": o["p50"], "p99": o["p99"], "n": o["n"]},
+                 "pair": list(cfg.depth.views), "scale": cfg.depth.scale}
     return {
         "latency_ms": {"p50": lat["p50"], "p99": lat["p99"], "max": lat["max"],
                        "n": lat["n"]},
+        "depth": depth,
         "stages_ms": {k: {"p50": summarize(np.asarray(v) * 1e3)["p50"],
                           "p99": summarize(np.asarray(v) * 1e3)["p99"]}
                       for k, v in stages.items()},

@@ -37,6 +37,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--passes", type=int, default=1,
                         help="passes over the frames (the pipeline's state carries over)")
     parser.add_argument("--warmup", type=int, default=5, help="frames run before timing")
+    parser.add_argument("--depth", action=argparse.BooleanOptionalAction, default=True,
+                        help="also time the depth stage on the OAK-D pairs (hri.bench.depth)")
     add_pipeline_arguments(parser)
 
 
@@ -96,6 +98,11 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     pipe.close()
     lat = summarize(latency, 1e3)
     rate = subject_frames / wall
+    depth: dict[str, Any] | None = None
+    if args.depth:
+        from hri.evaluation.bench.depth import measure_depth_stage
+
+        depth = measure_depth_stage()
     return {
         "views": list(views),
         "image_size_px": {c.name: list(c.image_size) for c in pipe.cameras},
@@ -118,6 +125,7 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
         "cpu_count": os.cpu_count(),
         # the same dict as `hri eval perception` reports: one configuration, both figures
         "config": config_json(options),
+        "depth_stage": depth,
         "targets": {"skeleton_rate_hz": TARGET_RATE_HZ, "latency_p99_ms": TARGET_P99_MS,
                     "met": bool(rate >= TARGET_RATE_HZ and lat["p99"] <= TARGET_P99_MS)},
         "ok": True,

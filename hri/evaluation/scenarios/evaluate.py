@@ -25,7 +25,15 @@ DEFAULT_CONTROLLERS = "hri,ssm-classic,fixed-zones,unguarded"
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Add the suite's options to `hri eval safety`."""
-    parser.add_argument("--suite", default="standard", help="standard, dangerous or still")
+    parser.add_argument("--suite", default="standard",
+                        help="standard, dangerous, still or missed (perception misses a "
+                             "person: never detected, or lost behind an occluder for 2-5 s)")
+    parser.add_argument("--depth", action=argparse.BooleanOptionalAction, default=False,
+                        help="the cell has stereo depth: its virtual camera rendered in MuJoCo, "
+                             "SGBM, unexplained occupancy guarded as a person of unknown speed")
+    parser.add_argument("--depth-rate-hz", type=float, default=10.0, help="depth frame rate")
+    parser.add_argument("--depth-latency-ms", type=float, default=100.0,
+                        help="depth capture → controller latency")
     parser.add_argument("--scenarios", type=int, default=20, help="number of scenarios")
     parser.add_argument("--seed", type=int, default=0, help="suite seed (new seed, new people)")
     parser.add_argument("--controllers", default=DEFAULT_CONTROLLERS,
@@ -91,7 +99,13 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     if not args.decision_period_ms >= 4.0:
         raise ConfigError(f"--decision-period-ms must be >= the control period (4 ms), got "
                           f"{args.decision_period_ms}")
-    config = RunConfig(perception=perception, decision_period_s=args.decision_period_ms / 1e3)
+    depth = None
+    if args.depth:
+        from hri.evaluation.scenarios.depth import SuiteDepth
+
+        depth = SuiteDepth(rate_hz=args.depth_rate_hz, latency_s=args.depth_latency_ms / 1e3)
+    config = RunConfig(perception=perception, decision_period_s=args.decision_period_ms / 1e3,
+                       depth=depth)
     specs = make_specs(args.suite, args.scenarios, args.seed, args.duration)
     started = time.perf_counter()
     results = run_suite(specs, controllers, config, workers=args.workers)
@@ -103,6 +117,10 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
         "duration_s": args.duration,
         "controllers": aggregate(results, controllers),
         "perception": perception.summary(),
+        "depth": None if depth is None else {"rate_hz": depth.rate_hz,
+                                             "latency_s": depth.latency_s,
+                                             "image": [depth.camera.width, depth.camera.height],
+                                             "baseline_m": depth.camera.baseline},
         "control_period_s": config.control_period_s,
         "decision_period_s": config.decision_period_s,
         "workers": args.workers,

@@ -33,6 +33,7 @@ delivered measurement (`hitboxes.KeypointHold`, on unless `keypoint_hold` is Fal
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Literal
 
@@ -148,8 +149,15 @@ def _bounded_noise(rng: np.random.Generator, shape: tuple[int, ...], sigma: floa
 
 
 def observe(people: list[PersonMotion], params: PerceptionParams, rng: np.random.Generator,
-            duration_s: float) -> tuple[Observation, ...]:
-    """All frames the controller will receive over [0, duration_s], sorted by delivery time."""
+            duration_s: float, hidden: Mapping[int, tuple[float, float]] | None = None
+            ) -> tuple[Observation, ...]:
+    """All frames the controller will receive over [0, duration_s], sorted by delivery time.
+
+    hidden: track id → [start, end) [s] during which perception misses that person (never
+    detected, or lost behind an occluder): their skeleton is left out of the frames captured
+    then, which are delivered as usual with everyone else (the random draws stay the same).
+    """
+    gone = dict(hidden) if hidden is not None else {}
     model = params.hitbox_model()
     prof = params.profile
     frame_dt = 1.0 / params.rate_hz
@@ -216,6 +224,8 @@ def observe(people: list[PersonMotion], params: PerceptionParams, rng: np.random
                                         velocity_covariance=vcov))
         if missed_frames[f] or in_drop:
             continue
+        skeletons = [sk for sk in skeletons if not (
+            sk.track_id in gone and gone[sk.track_id][0] <= stamp < gone[sk.track_id][1])]
         if holds:
             parts = [model.from_skeleton(*holds[sk.track_id].apply(sk)) for sk in skeletons]
             hitboxes = HitboxArrays.concat(parts, stamp)

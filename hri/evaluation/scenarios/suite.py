@@ -29,6 +29,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from control.arm.kinematics import link_segments
+from control.safety.combine import decide_with_occupancy
 from control.safety.decider import Decided, Decider, TaskPath, decision_params
 from control.safety.hitboxes import HitboxArrays
 from control.safety.human_aware import PathState, advance, path_accel, stop_decels
@@ -46,6 +47,7 @@ from control.sim.oracle import (
 from control.sim.person import PERSON_KINDS, PersonKind, PersonMotion
 from control.tasks.pick_place import PickPlaceTask, pick_place_task
 from hri.core.errors import ConfigError, choices
+from hri.evaluation.scenarios.depth import DepthFeed, SuiteDepth
 from hri.evaluation.scenarios.people import generate
 from hri.evaluation.scenarios.perception_model import (
     Observation,
@@ -56,8 +58,11 @@ from hri.evaluation.scenarios.perception_model import (
 
 FloatArray = NDArray[np.float64]
 
-SuiteName = Literal["standard", "dangerous", "still"]
-SUITES: tuple[SuiteName, ...] = ("standard", "dangerous", "still")
+SuiteName = Literal["standard", "dangerous", "still", "missed"]
+SUITES: tuple[SuiteName, ...] = ("standard", "dangerous", "still", "missed")
+MissKind = Literal["never", "occluded"]
+"""How perception misses a ``missed`` suite's first person: never detected, or lost for
+``occluded_s`` around their closest approach to the arm's work points (behind an occluder)."""
 LIVE_GAP = 0.12
 """Gap [m] below which the people's MuJoCo capsules follow the ground truth every cycle."""
 HUMAN_SPEED_BOUND = 3.0
@@ -73,18 +78,25 @@ _MIX: dict[SuiteName, tuple[tuple[PersonKind, float], ...]] = {
                  ("worker", 0.15)),
     "dangerous": (("reacher", 0.6), ("leaner", 0.4)),
     "still": (("worker", 1.0),),
+    "missed": (("reacher", 0.5), ("leaner", 0.3), ("worker", 0.2)),
 }
 
 
 @dataclass(frozen=True)
 class ScenarioSpec:
-    """One scenario: its index, the suite seed and the people kinds (drawn from both)."""
+    """One scenario: its index, the suite seed and the people kinds (drawn from both).
+
+    missed: how perception misses the first person (`MissKind`), None: it misses nobody;
+    occluded_s: how long an ``occluded`` person stays unseen [s].
+    """
 
     suite: SuiteName
     seed: int
     index: int
     kinds: tuple[PersonKind, ...]
     duration_s: float
+    missed: MissKind | None = None
+    occluded_s: float = 0.0
 
     def rng(self, stream: int) -> np.random.Generator:
         """Return the scenario's random stream (0: people, 1: perception)."""
@@ -99,6 +111,8 @@ class RunConfig:
     decision_period_s: float = 1.0 / 30.0
     brake_fraction: float = 0.7
     perception: PerceptionParams = field(default_factory=PerceptionParams)
+    depth: SuiteDepth | None = None
+    """The cell's stereo depth (`hri.evaluation.scenarios.depth`), None: a cell without depth."""
 
 
 @dataclass(frozen=True)
@@ -117,6 +131,9 @@ class RunResult:
     sim_s: float
     wall_s: float
     people_left_s: float
+    depth_frames: int = 0
+    depth_unknown_share: float = 0.0
+    """Share of the depth frames with UNKNOWN capsules (false occupancy or a missed person)."""
 
 
 def make_specs(suite: str, n: int, seed: int, duration_s: float = 12.0) -> list[ScenarioSpec]:
@@ -136,8 +153,15 @@ def make_specs(suite: str, n: int, seed: int, duration_s: float = 12.0) -> list[
         kinds = [names[int(rng.choice(len(names), p=probs))]]
         if suite == "standard" and rng.random() < 0.2:
             kinds.append("walker" if rng.random() < 0.5 else "worker")
+        missed: MissKind | None = None
+        occluded = 0.0
+        if suite == "missed":
+            missed = "never" if rng.random() < 0.5 else "occluded"
+            occluded = float(rng.uniform(2.0, 5.0)) if missed == "occluded" else 0.0
+            if rng.random() < 0.3:  # someone perception does see, beside the missed one
+                kinds.append("walker" if rng.random() < 0.5 else "worker")
         specs.append(ScenarioSpec(suite=suite, seed=seed, index=i, kinds=tuple(kinds),
-                                  duration_s=duration_s))
+                                  duration_s=duration_s, missed=missed, occluded_s=occluded))
     return specs
 
 
@@ -148,6 +172,20 @@ def scenario_people(spec: ScenarioSpec, task: PickPlaceTask, dt: float) -> list[
             for j, k in enumerate(spec.kinds)]
 
 
+def hidden_intervals(spec: ScenarioSpec, people: Sequence[PersonMotion], task: PickPlaceTask
+                     ) -> dict[int, tuple[float, float]]:
+    """Track id → [start, end) [s] during which perception misses that person (`MissKind`)."""
+    if spec.missed is None or not people:
+        return {}
+    first = people[0]
+    if spec.missed == "never":
+        return {first.track_id: (-math.inf, math.inf)}
+    ws = task.workspace()
+    d = np.linalg.norm(first.keypoints[:, :, None, :] - ws[None, None], axis=3).min(axis=(1, 2))
+    t_near = float(np.argmin(d)) * first.dt
+    return {first.track_id: (t_near - 0.5 * spec.occluded_s, t_near + 0.5 * spec.occluded_s)}
+
+
 @functools.lru_cache(maxsize=2)
 def scenario_inputs(spec: ScenarioSpec, perception: PerceptionParams, dt: float
                     ) -> tuple[tuple[PersonMotion, ...], tuple[Observation, ...], TrueCapsules]:
@@ -155,8 +193,10 @@ def scenario_inputs(spec: ScenarioSpec, perception: PerceptionParams, dt: float
 
     Every controller of a scenario runs on the same inputs, usually in the same worker.
     """
-    people = scenario_people(spec, pick_place_task(), dt)
-    return (tuple(people), observe(people, perception, spec.rng(1), spec.duration_s),
+    task = pick_place_task()
+    people = scenario_people(spec, task, dt)
+    hidden = hidden_intervals(spec, people, task)
+    return (tuple(people), observe(people, perception, spec.rng(1), spec.duration_s, hidden),
             true_capsules(people))
 
 
@@ -216,6 +256,8 @@ def run_scenario(spec: ScenarioSpec, controller: str, config: RunConfig | None =
     halves = 0.5 * np.linalg.norm(truth.p1 - truth.p0, axis=2)
     path = task_path(cfg.brake_fraction)
     decider = Decider(make_rule(controller), path, decision_params(T, T_dec))
+    # A second decider for the depth's unknown occupancy: its own age, its own rule cache.
+    depth_decider = Decider(make_rule(controller), path, decision_params(T, T_dec))
     oracle = Oracle(params=SafetyParams(control_period_s=T), T_r=T + T_dec)
     limits, profiles = path.limits, path.profiles
     radii = robot.radii
@@ -228,6 +270,8 @@ def run_scenario(spec: ScenarioSpec, controller: str, config: RunConfig | None =
     stopped = 0
     live = False
     gap_hist = np.full(n_cycles, np.inf)
+    depth = (DepthFeed(cfg.depth, truth, T, observations) if cfg.depth is not None else None)
+    depth_seen = 0
     with Simulation(robot, people_capsules=max(h, 1), timestep=T, control_period=T,
                     floor=False, arm_motion=ARM_MOTION) as sim:
         sim.reset(task.waypoints[0])
@@ -237,11 +281,23 @@ def run_scenario(spec: ScenarioSpec, controller: str, config: RunConfig | None =
             pl = limits[k_seg % task.n_segments]
             prof = profiles[k_seg % task.n_segments]
             dq = q_b - q_a
+            if depth is not None:
+                depth.capture(i, sim.q)
             if t >= next_decision - 1e-12:
                 next_decision += T_dec
                 obs = feed.latest(t)
                 hb = obs.hitboxes if obs is not None else HitboxArrays.empty(-1e9)
-                decided = decider.decide(q_a + state.sigma * dq, state.sigma_dot * dq, hb, t)
+                q_now, qd_now = q_a + state.sigma * dq, state.sigma_dot * dq
+                if depth is None:
+                    decided = decider.decide(q_now, qd_now, hb, t)
+                else:
+                    # A cell with depth guards its unknown occupancy too, at that frame's own
+                    # age; no depth yet (stale) or an invalid frame is a fault: brake.
+                    frame = depth.latest(t)
+                    decided = decide_with_occupancy(
+                        decider, depth_decider, q_now, qd_now, hb,
+                        frame.hitboxes if frame is not None else HitboxArrays.empty(-1e9), t,
+                        occupancy_valid=frame is None or frame.valid)
                 if on_decision is not None:
                     on_decision(decided)
                 decision = decided.decision
@@ -315,6 +371,8 @@ def run_scenario(spec: ScenarioSpec, controller: str, config: RunConfig | None =
                     oracle.check_separation(t1, seg, radii, v_link, v_link + 1.0, hb_true,
                                             geometry)
         sim_s = sim.time
+    if depth is not None:
+        depth_seen = sum(n > 0 for n in depth.unknown_capsules)
     cycles = (segments + state.sigma) / task.n_segments
     return RunResult(controller=controller, index=spec.index, kinds=spec.kinds,
                      violations=tuple(oracle.violations),
@@ -323,7 +381,10 @@ def run_scenario(spec: ScenarioSpec, controller: str, config: RunConfig | None =
                      cycles=cycles, segments=segments,
                      stopped_fraction=stopped / n_cycles, sim_s=sim_s,
                      wall_s=time.perf_counter() - started,
-                     people_left_s=_left_at(people, gap_hist, T))
+                     people_left_s=_left_at(people, gap_hist, T),
+                     depth_frames=0 if depth is None else depth.captured,
+                     depth_unknown_share=(depth_seen / depth.captured
+                                          if depth is not None and depth.captured else 0.0))
 
 
 def _run_job(job: tuple[ScenarioSpec, str, RunConfig]) -> RunResult:
@@ -372,7 +433,10 @@ def aggregate(results: Sequence[RunResult], controllers: Sequence[str]) -> dict[
             "stopped_fraction": float(np.mean([r.stopped_fraction for r in rs])) if rs else 0.0,
             "wall_s_per_scenario": float(np.mean([r.wall_s for r in rs])) if rs else 0.0,
             "first_violations": worst,
+            "violating_scenarios": [r.index for r in rs if r.violations],
         }
+        if any(r.depth_frames for r in rs):
+            out[c]["depth_unknown_share"] = float(np.mean([r.depth_unknown_share for r in rs]))
     return out
 
 

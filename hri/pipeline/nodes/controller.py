@@ -21,13 +21,15 @@ import numpy as np
 from numpy.typing import NDArray
 
 from control.arm.robot import Robot
+from control.safety.combine import decide_with_occupancy
 from control.safety.decider import Decided, Decider, TaskPath
 from control.safety.hitboxes import HitboxArrays
 from control.safety.limits import SpeedDecision, make_rule
 from control.safety.pairs import SafetyParams, pair_geometry
 from hri.core.errors import ConfigError
-from hri.core.messages import ArmState, BodyRegion, HitboxSet, SpeedCommand
+from hri.core.messages import ArmState, BodyRegion, HitboxSet, Occupancy, SpeedCommand
 from hri.pipeline.config import ControllerConfig, SafetyConfig
+from hri.pipeline.nodes.depth_gate import DepthGate
 from hri.pipeline.nodes.lockstep import pull
 from hri.pipeline.window import SampleWindow
 from hri.transport.health import HEARTBEAT_TIMEOUT_S, HealthWatcher
@@ -37,7 +39,8 @@ from hri.transport.session import Node, TypedPublisher, TypedSubscriber
 FloatArray = NDArray[np.float64]
 
 Watchdog = Literal["ok", "limited", "stopped", "stale", "invalid", "missing", "no_data",
-                   "no_arm_state", "stale_arm_state", "clock_jump"]
+                   "no_arm_state", "stale_arm_state", "clock_jump", "no_depth", "depth_stale",
+                   "depth_invalid"]
 WATCHDOG_STATES: tuple[Watchdog, ...] = get_args(Watchdog)
 
 
@@ -98,7 +101,9 @@ class ControllerNode:
     older than this [s] (the live node: ``[safety].max_arm_state_age_s``; in-process runs hand
     one in every period); liveness_timeout_s: a watched node without a signed heartbeat for
     this long is gone (None: only a lost link, token or a STOPPING heartbeat count, for
-    lock-step replay, where wall time says nothing).
+    lock-step replay, where wall time says nothing); depth: the cell declares depth
+    (`depth_gate`): its unknown occupancy is guarded, and missing, late or invalid depth
+    brakes.
     """
 
     def __init__(self, robot: Robot, cfg: SafetyConfig, params: SafetyParams,
@@ -107,7 +112,8 @@ class ControllerNode:
                  on_outcome: Callable[[ControlOutcome], None] | None = None,
                  history: int | None = None,
                  max_arm_state_age_s: float = math.inf,
-                 liveness_timeout_s: float | None = HEARTBEAT_TIMEOUT_S) -> None:
+                 liveness_timeout_s: float | None = HEARTBEAT_TIMEOUT_S,
+                 depth: bool = False) -> None:
         if path.robot is not robot:
             raise ConfigError(f"the controller's task path was built for robot "
                               f"{path.robot.name!r}, not for the controller's {robot.name!r} "
@@ -135,6 +141,12 @@ class ControllerNode:
         self._sub_hb: TypedSubscriber[HitboxSet] | None = None
         self._sub_arm: TypedSubscriber[ArmState] | None = None
         self._pub: TypedPublisher[SpeedCommand] | None = None
+        self.depth = (DepthGate(params.max_perception_age_s, release_delay_s) if depth
+                      else None)
+        self._depth_decider = Decider(make_rule(cfg.rule), path, params)  # its own cache
+        self._sub_occ: TypedSubscriber[Occupancy] | None = None
+        if node is not None and self.depth is not None:
+            self._sub_occ = node.subscriber(Topic.OCCUPANCY, queue_size=64)
         if node is not None:
             self._sub_hb = node.subscriber(Topic.HITBOXES, queue_size=256)
             self._sub_arm = node.subscriber(Topic.ARM_STATE, queue_size=64)
@@ -152,13 +164,17 @@ class ControllerNode:
         if self._arm is None or msg.stamp_s >= self._arm.stamp_s:
             self._arm = msg
 
-    def sync(self, hitboxes_sent: int, arm_states_sent: int, timeout_s: float) -> bool:
+    def sync(self, hitboxes_sent: int, arm_states_sent: int, timeout_s: float,
+             occupancy_sent: int = 0) -> bool:
         """Lock-step: wait until that many hitbox sets and arm states reached the subscribers.
 
         Counts frames received, accepted or refused, so a dropped or refused frame cannot make
-        the wait hang; False when ``timeout_s`` passed first.
+        the wait hang; False when ``timeout_s`` passed first. occupancy_sent: occupancy
+        frames likewise (a cell with depth).
         """
         ok = True
+        if self._sub_occ is not None and self.depth is not None:
+            ok &= pull(self._sub_occ, occupancy_sent, timeout_s, self.depth.offer)
         if self._sub_hb is not None:
             ok &= pull(self._sub_hb, hitboxes_sent, timeout_s, self._pending.append)
         if self._sub_arm is not None:
@@ -171,6 +187,11 @@ class ControllerNode:
         if self._sub_arm is not None:
             for m in self._sub_arm.drain():
                 self.offer_arm_state(m)
+        if self.depth is not None:
+            if self._sub_occ is not None:
+                for occ in self._sub_occ.drain():
+                    self.depth.offer(occ)
+            self.depth.release(now_s)
         keep: collections.deque[HitboxSet] = collections.deque(maxlen=self._pending.maxlen)
         for msg in self._pending:
             if msg.stamp_s + self.release_delay_s > now_s:
@@ -213,11 +234,22 @@ class ControllerNode:
             return brake, "missing", math.nan, math.nan
         if self._current is None:
             return brake, "no_data", math.nan, math.nan
-        decided = self.decider.decide(self._arm.q, self._arm.qd, self._current, now_s)
+        hb = self._current
+        stamp = self._current_stamp
+        if self.depth is None:
+            decided = self.decider.decide(self._arm.q, self._arm.qd, hb, now_s)
+        else:
+            fault = self.depth.fault(now_s)
+            if fault is not None:
+                return brake, fault, math.nan, math.nan
+            # The unknown occupancy at its own age (`control.safety.combine`).
+            decided = decide_with_occupancy(self.decider, self._depth_decider, self._arm.q,
+                                            self._arm.qd, hb, self.depth.hitboxes, now_s)
+            stamp = min(stamp, self.depth.stamp_s)
+            hb = HitboxArrays.concat([hb, self.depth.hitboxes], stamp)
         self.last = decided
         d = decided.decision
         gap = math.inf
-        hb = self._current
         if len(hb):
             seg = decided.scene.link_segments
             per_hitbox = pair_geometry(seg, self.robot.radii, hb)[0].min(axis=0)
@@ -227,14 +259,17 @@ class ControllerNode:
             if d.reason != "ok":
                 name = BodyRegion(int(hb.region[j])).name.lower()
                 self.counters.closest[name if hb.measured[j] else f"{name} (unmeasured)"] += 1
-        return d, d.reason, now_s - self._current_stamp, gap
+        return d, d.reason, now_s - stamp, gap
 
     def step(self, now_s: float) -> ControlOutcome:
         """Run one cycle at ``now_s`` [s]: decide, publish the command, report."""
         d, state, age, gap = self.decide(now_s)
         self.counters.cycles += 1
         self.counters.states[state] += 1
-        stamp = self._current_stamp if math.isfinite(self._current_stamp) else max(now_s, 0.0)
+        used = self._current_stamp
+        if self.depth is not None and math.isfinite(self.depth.stamp_s):
+            used = min(used, self.depth.stamp_s)  # the older of the data it decided on
+        stamp = used if math.isfinite(used) else max(now_s, 0.0)
         cmd = d.to_command(stamp_s=max(stamp, 0.0))
         if self._pub is not None:
             self._pub.publish(cmd)

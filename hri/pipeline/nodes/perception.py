@@ -13,14 +13,15 @@ from __future__ import annotations
 import time
 from abc import ABC, abstractmethod
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
+from concurrent.futures import Future, ThreadPoolExecutor
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 from numpy.typing import NDArray
 
 from hri.core.errors import ConfigError, InputDataError
-from hri.core.messages import N_KEYPOINTS, Skeleton3D, SkeletonSet
+from hri.core.messages import N_KEYPOINTS, DepthCloud, Skeleton3D, SkeletonSet
 from hri.pipeline.config import PerceptionConfig
 from hri.pipeline.nodes.source import SourceItem
 from hri.transport.keys import Topic
@@ -31,6 +32,7 @@ from perception.triangulation import triangulate
 
 if TYPE_CHECKING:
     from perception.builder import RunOptions
+    from perception.depth.stage import DepthResult, DepthStage
     from perception.pose.estimator import PoseEstimator
 
 FloatArray = NDArray[np.float64]
@@ -227,12 +229,19 @@ def _subject(view: ViewKeypoints, min_parts: int = 6) -> tuple[FloatArray, Float
 
 @dataclass(frozen=True)
 class PerceptionResult:
-    """What one frame gave: the published set, the 2D keypoints, the time spent [s]."""
+    """What one frame gave: the published set, the 2D keypoints, the time spent [s].
+
+    depth: the depth stage's result (a cell with depth), None without or when it failed;
+    depth_s: how long the frame waited for it after its skeletons were published [s] (the
+    stage runs beside the pose stage; its own time is in ``depth``).
+    """
 
     skeletons: SkeletonSet
     keypoints: Mapping[str, ViewKeypoints]
     detect_s: float
     triangulate_s: float
+    depth: DepthResult | None = None
+    depth_s: float = 0.0
 
 
 FrameObserver = Callable[[SourceItem, PerceptionResult], None]
@@ -242,7 +251,9 @@ FrameObserver = Callable[[SourceItem, PerceptionResult], None]
 class PerceptionCounters:
     """What the node did: frames, skeletons, frames without subject, failures, withheld frames.
 
-    withheld: frames not published at all (fail safe, see `PerceptionNode.step`).
+    withheld: frames not published at all (fail safe, see `PerceptionNode.step`);
+    depth_frames: depth clouds published; depth_missing: frames without the stereo pair;
+    depth_failures: pairs the depth stage refused (named in notes).
     """
 
     frames: int = 0
@@ -250,6 +261,9 @@ class PerceptionCounters:
     no_subject: int = 0
     failures: int = 0
     withheld: int = 0
+    depth_frames: int = 0
+    depth_missing: int = 0
+    depth_failures: int = 0
     notes: list[str] = field(default_factory=list)
 
 
@@ -257,14 +271,19 @@ class PerceptionNode:
     """RigFrame → SkeletonSet, published on ``Topic.SKELETONS`` when given a transport node.
 
     observers: sinks (e.g. the rerun recorder) that receive each frame and its result in-process —
-    images and 2D keypoints never travel over zenoh.
+    images and 2D keypoints never travel over zenoh. depth: the cell's depth stage; its
+    stereo views are not pose views (``rig`` may hold them: they are left out), and each
+    frame's `DepthCloud` is published on ``Topic.DEPTH`` after the frame's skeletons.
     """
 
     def __init__(self, cfg: PerceptionConfig, rig: Rig, detector: Detector,
                  node: Node | None = None, *, clock: Callable[[], float] = time.perf_counter,
-                 max_gap_s: float = 0.5, velocity_alpha: float = 0.3) -> None:
+                 max_gap_s: float = 0.5, velocity_alpha: float = 0.3,
+                 depth: DepthStage | None = None) -> None:
         self.cfg = cfg
-        self.rig = rig
+        self.depth = depth
+        self._pair: tuple[str, ...] = depth.names if depth is not None else ()
+        self.rig = rig.select([n for n in rig.names if n not in self._pair])
         self.detector = detector
         self.counters = PerceptionCounters()
         self.observers: list[FrameObserver] = []
@@ -279,6 +298,9 @@ class PerceptionNode:
         self._last_seen: float | None = None
         self._pub: TypedPublisher[SkeletonSet] | None = (
             node.publisher(Topic.SKELETONS) if node is not None else None)
+        self._pub_depth: TypedPublisher[DepthCloud] | None = (
+            node.publisher(Topic.DEPTH) if node is not None and depth is not None else None)
+        self._pool: ThreadPoolExecutor | None = None
         self._prev: tuple[float, FloatArray, NDArray[np.bool_]] | None = None
 
     def _skeleton(self, item: SourceItem, kps: Mapping[str, ViewKeypoints]) -> Skeleton3D | None:
@@ -316,9 +338,52 @@ class PerceptionNode:
         """Skeleton sets published so far."""
         return 0 if self._pub is None else self._pub.sent
 
+    @property
+    def depth_sent(self) -> int:
+        """Depth clouds published so far."""
+        return 0 if self._pub_depth is None else self._pub_depth.sent
+
+    def _compute_depth(self, item: SourceItem) -> DepthResult | str | None:
+        """Run the depth stage on the frame's pair (a worker thread).
+
+        Returns its result, the refusal in words, or None when the frame has no pair.
+        """
+        assert self.depth is not None
+        views = item.frame.views
+        left, right = self.depth.names
+        if left not in views or right not in views:
+            return None
+        try:
+            return self.depth(views[left], views[right], stamp_s=item.frame.stamp_s,
+                              frame_index=item.frame.frame_index)
+        except InputDataError as exc:
+            return f"frame {item.frame.frame_index} depth: {exc}"
+
+    def _publish_depth(self, got: DepthResult | str | None) -> DepthResult | None:
+        """Count the depth stage's outcome and publish its cloud (after the frame's skeletons)."""
+        if got is None:
+            self.counters.depth_missing += 1
+            return None
+        if isinstance(got, str):
+            self.counters.depth_failures += 1
+            if len(self.counters.notes) < 100:
+                self.counters.notes.append(got)
+            return None
+        self.counters.depth_frames += 1
+        if self._pub_depth is not None:
+            self._pub_depth.publish(got.cloud)
+        return got
+
+    def close(self) -> None:
+        """Stop the depth stage's worker thread."""
+        if self._pool is not None:
+            self._pool.shutdown(wait=True)
+            self._pool = None
+
     def wait_ready(self, timeout_s: float) -> bool:
-        """Wait until the skeleton publisher has a subscriber."""
-        return self._pub is None or self._pub.wait_matched(timeout_s)
+        """Wait until the skeleton (and depth) publishers have a subscriber."""
+        return ((self._pub is None or self._pub.wait_matched(timeout_s))
+                and (self._pub_depth is None or self._pub_depth.wait_matched(timeout_s)))
 
     def step(self, item: SourceItem) -> PerceptionResult:
         """Process one frame; publish and hand it to the observers; never raises on bad input.
@@ -331,9 +396,19 @@ class PerceptionNode:
             self.on_taken(item.frame.stamp_s)
         t0 = self._clock()
         self.counters.frames += 1
+        pending: Future[DepthResult | str | None] | None = None
+        if self.depth is not None:
+            # The pair's depth runs beside the pose stage (SGBM and open3d release the GIL).
+            if self._pool is None:
+                self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="depth")
+            pending = self._pool.submit(self._compute_depth, item)
         failed = False
+        pose_item = item
+        if self._pair:
+            pose_item = replace(item, frame=replace(item.frame, views={
+                k: v for k, v in item.frame.views.items() if k not in self._pair}))
         try:
-            kps = self.detector.detect(item)
+            kps = self.detector.detect(pose_item)
         except InputDataError as exc:  # a corrupt image: report it, publish nothing
             failed = True
             self.counters.failures += 1
@@ -347,7 +422,7 @@ class PerceptionNode:
                 self.detector.last.skeletons
         else:
             try:
-                one = None if failed else self._skeleton(item, kps)
+                one = None if failed else self._skeleton(pose_item, kps)
             except InputDataError as exc:
                 self.counters.failures += 1
                 if len(self.counters.notes) < 100:
@@ -372,7 +447,9 @@ class PerceptionNode:
             self._pub.publish(out)
             if self.on_published is not None:
                 self.on_published(out.stamp_s)
-        result = PerceptionResult(out, kps, t1 - t0, t2 - t1)
+        t3 = self._clock()
+        depth = self._publish_depth(pending.result()) if pending is not None else None
+        result = PerceptionResult(out, kps, t1 - t0, t2 - t1, depth, self._clock() - t3)
         for obs in self.observers:
             obs(item, result)
         return result

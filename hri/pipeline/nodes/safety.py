@@ -1,13 +1,19 @@
 """Safety-model node: `SkeletonSet` → body-region hitboxes (`HitboxSet`) and the speed heat-map.
 
 The hitboxes are what the controller guards against; the heat-map (allowed speed per voxel
-around the arm) is published at a lower rate for the recorder and for tools.
+around the arm) is published at a lower rate for the recorder and for tools. In a cell with
+depth it also turns each `DepthCloud` into the `Occupancy` no skeleton, background or robot
+link explains (`control.safety.occupancy`), with the cloud's stamp: the hitboxes of the same
+frame explain it (it waits ``depth_wait_s`` for them), the arm state nearest its stamp filters
+the robot out.
 """
 
 from __future__ import annotations
 
+import collections
 import dataclasses
 import math
+import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -19,10 +25,19 @@ from control.safety.calibration import UncertaintyCalibration
 from control.safety.decider import decision_params
 from control.safety.heatmap import build_safety_map
 from control.safety.hitboxes import HitboxArrays, HitboxModel, KeypointHold, keypoint_accels
+from control.safety.occupancy import OccupancyResult, RobotCapsules, UnexplainedOccupancy
 from control.safety.pairs import SafetyParams
 from control.safety.regions import load_regions
 from hri.core.errors import ConfigError, InputDataError
-from hri.core.messages import HitboxSet, SafetyMap, SkeletonSet, implied_speed_bound
+from hri.core.messages import (
+    ArmState,
+    DepthCloud,
+    HitboxSet,
+    Occupancy,
+    SafetyMap,
+    SkeletonSet,
+    implied_speed_bound,
+)
 from hri.pipeline.config import CellConfig, ControllerConfig, SafetyConfig
 from hri.pipeline.nodes.lockstep import pull
 from hri.pipeline.window import SampleWindow
@@ -140,12 +155,15 @@ class SafetyNode:
     """Turns each received skeleton set into hitboxes (and every n-th into a heat-map).
 
     history: samples kept per statistics series (None: all, for a replay's summary; a live
-    node keeps a bounded window).
+    node keeps a bounded window). occupancy: the cell's depth stage (None: no depth);
+    clock: monotonic seconds, for how long a depth cloud waits for its frame's hitboxes.
     """
 
     def __init__(self, cfg: SafetyConfig, params: SafetyParams, robot: Robot,
                  node: Node | None = None, model: HitboxModel | None = None, *,
-                 history: int | None = None) -> None:
+                 history: int | None = None, occupancy: UnexplainedOccupancy | None = None,
+                 clock: Callable[[], float] = time.monotonic,
+                 depth_wait_s: float = 0.05) -> None:
         self.cfg = cfg
         self.params = params
         self.robot = robot
@@ -170,17 +188,37 @@ class SafetyNode:
         """Called with the perception stamp once a set's hitboxes are published."""
         self.link_faults: Callable[[HitboxSet], list[HitboxSet]] | None = None
         """Fault injection on the hop to the controller (tests): new message → messages to send."""
+        self.occupancy = occupancy
+        self.depth_wait_s = depth_wait_s
+        self.on_occupancy: Callable[[OccupancyResult], None] | None = None
+        """Called with each depth frame's result once its occupancy is published (sinks)."""
+        self.depth_counts: collections.Counter[str] = collections.Counter()
+        """Depth frames: processed, invalid, with unexplained occupancy, without arm state."""
+        self._clock = clock
+        self._recent: collections.deque[HitboxArrays] = collections.deque(maxlen=32)
+        self._arm: collections.deque[ArmState] = collections.deque(maxlen=256)
+        self._pending: collections.deque[tuple[float, DepthCloud]] = collections.deque(
+            maxlen=16)
         self._sub: TypedSubscriber[SkeletonSet] | None = None
         self._pub_hb: TypedPublisher[HitboxSet] | None = None
         self._pub_map: TypedPublisher[SafetyMap] | None = None
+        self._sub_depth: TypedSubscriber[DepthCloud] | None = None
+        self._sub_arm: TypedSubscriber[ArmState] | None = None
+        self._pub_occ: TypedPublisher[Occupancy] | None = None
         if node is not None:
             self._sub = node.subscriber(Topic.SKELETONS, queue_size=64)
             self._pub_hb = node.publisher(Topic.HITBOXES)
             self._pub_map = node.publisher(Topic.SAFETY_MAP)
+            if occupancy is not None:
+                self._sub_depth = node.subscriber(Topic.DEPTH, queue_size=16)
+                self._sub_arm = node.subscriber(Topic.ARM_STATE, queue_size=256)
+                self._pub_occ = node.publisher(Topic.OCCUPANCY)
 
     def process(self, skeletons: SkeletonSet) -> tuple[HitboxSet, SafetyMap | None]:
         """Hitboxes of one set, plus the heat-map when it is due; publishes both."""
         hb = self._hitboxes(skeletons)
+        if self.occupancy is not None:
+            self._recent.append(dataclasses.replace(hb, stamp_s=skeletons.stamp_s))
         msg = hb.to_message()
         if len(hb):
             bound = implied_speed_bound(hb.v0, hb.v1, hb.speed_sigma)[hb.measured]
@@ -199,7 +237,87 @@ class SafetyNode:
         heat = self.heatmap(hb) if due else None
         if heat is not None and self._pub_map is not None:
             self._pub_map.publish(heat)
+        if self.occupancy is not None:
+            self._flush_depth(force=False)
         return msg, heat
+
+    # -- depth -----------------------------------------------------------------------------------
+    def offer_arm_state(self, msg: ArmState) -> None:
+        """Hand the arm's measured state in (the self-filter's input)."""
+        self._arm.append(msg)
+
+    def _robot_at(self, stamp_s: float) -> RobotCapsules | None:
+        """Return the self-filter's capsules at the arm state nearest stamp_s (None: none in 0.5 s).
+
+        The links at that state and carried by its velocity to stamp_s (`RobotCapsules.swept`).
+        """
+        if self.occupancy is None or not self._arm:
+            return None
+        arm = min(self._arm, key=lambda a: abs(a.stamp_s - stamp_s))
+        dt = abs(arm.stamp_s - stamp_s)
+        if dt > 0.5:
+            return None
+        return RobotCapsules.swept(self.robot, np.asarray(arm.q), np.asarray(arm.qd),
+                                   stamp_s - arm.stamp_s, self.occupancy.params.self_margin)
+
+    def process_depth(self, cloud: DepthCloud) -> Occupancy:
+        """Judge one depth cloud with the newest hitboxes at or before its stamp; publish."""
+        assert self.occupancy is not None, "process_depth needs the node's occupancy stage"
+        people = next((h for h in reversed(self._recent) if h.stamp_s <= cloud.stamp_s + 1e-9),
+                      HitboxArrays.empty(cloud.stamp_s))
+        robot = self._robot_at(cloud.stamp_s)
+        res = self.occupancy(cloud, people, robot)
+        self.depth_counts["frames"] += 1
+        self.depth_counts["invalid"] += int(not res.valid)
+        self.depth_counts["unexplained"] += int(len(res.hitboxes) > 0)
+        self.depth_counts["no_arm_state"] += int(robot is None)
+        msg = res.to_message()
+        if self._pub_occ is not None:
+            self._pub_occ.publish(msg)
+        if self.on_occupancy is not None:
+            self.on_occupancy(res)
+        return msg
+
+    def _flush_depth(self, force: bool) -> None:
+        """Judge the waiting clouds whose frame's hitboxes came, or that waited long enough."""
+        newest = self._recent[-1].stamp_s if self._recent else -math.inf
+        now = self._clock()
+        while self._pending:
+            received, cloud = self._pending[0]
+            if not (force or cloud.stamp_s <= newest + 1e-9
+                    or now - received >= self.depth_wait_s):
+                break
+            self._pending.popleft()
+            self.process_depth(cloud)
+
+    def _poll_depth(self) -> None:
+        if self._sub_arm is not None:
+            for a in self._sub_arm.drain():
+                self.offer_arm_state(a)
+        if self._sub_depth is not None:
+            now = self._clock()
+            for c in self._sub_depth.drain():
+                self._pending.append((now, c))
+        self._flush_depth(force=False)
+
+    def sync_depth(self, depth_sent: int, arm_states_sent: int, timeout_s: float) -> bool:
+        """Lock-step: take that many arm states, then judge that many depth clouds in order.
+
+        The clouds' frames were synced (`sync`) before, so each finds its own hitboxes.
+        """
+        ok = True
+        if self._sub_arm is not None:
+            ok &= pull(self._sub_arm, arm_states_sent, timeout_s, self.offer_arm_state)
+        if self._sub_depth is not None:
+            ok &= pull(self._sub_depth, depth_sent, timeout_s,
+                       lambda c: self._pending.append((-math.inf, c)))
+        self._flush_depth(force=True)
+        return ok
+
+    @property
+    def occupancy_sent(self) -> int:
+        """Occupancy frames published so far."""
+        return 0 if self._pub_occ is None else self._pub_occ.sent
 
     def _hitboxes(self, skeletons: SkeletonSet) -> HitboxArrays:
         """Return the set's hitboxes, with the keypoints it lost held forward.
@@ -243,14 +361,17 @@ class SafetyNode:
         return 0 if self._pub_map is None else self._pub_map.sent
 
     def wait_ready(self, timeout_s: float) -> bool:
-        """Wait until the hitbox publisher has a subscriber."""
-        return self._pub_hb is None or self._pub_hb.wait_matched(timeout_s)
+        """Wait until the hitbox (and occupancy) publishers have a subscriber."""
+        return ((self._pub_hb is None or self._pub_hb.wait_matched(timeout_s))
+                and (self._pub_occ is None or self._pub_occ.wait_matched(timeout_s)))
 
     def step(self, timeout_s: float) -> HitboxSet | None:
         """Wait up to ``timeout_s`` for one skeleton set and process it."""
         if self._sub is None:
             return None
-        msg = self._sub.recv(timeout_s)
-        if msg is None:
-            return None
-        return self.process(msg)[0]
+        wait = timeout_s if self.occupancy is None else min(timeout_s, self.depth_wait_s)
+        msg = self._sub.recv(wait)
+        out = None if msg is None else self.process(msg)[0]
+        if self.occupancy is not None:
+            self._poll_depth()
+        return out

@@ -57,23 +57,30 @@ def _scaled(image: NDArray[np.uint8], scale: float) -> NDArray[np.uint8]:
     return np.asarray(out, dtype=np.uint8)
 
 
-def scaled_rig(rig: Rig, sizes: dict[str, tuple[int, int]], scale: float) -> Rig:
-    """Return the rig's cameras for images shrunk by ``scale`` (each K rescaled to the new size)."""
+def scaled_rig(rig: Rig, sizes: dict[str, tuple[int, int]], scale: float,
+               full_size: Sequence[str] = ()) -> Rig:
+    """Return the rig's cameras for images shrunk by ``scale`` (each K rescaled to the new size).
+
+    full_size: views delivered unshrunk (a stereo pair the depth stage shrinks itself).
+    """
     cams = []
     for cam in rig:
         w, h = sizes[cam.name]
-        cams.append(cam.with_image_size(max(1, round(w * scale)), max(1, round(h * scale))))
+        f = 1.0 if cam.name in full_size else scale
+        cams.append(cam.with_image_size(max(1, round(w * f)), max(1, round(h * f))))
     return Rig(tuple(cams), rig.source)
 
 
 class RecordingSource:
     """Frames of a recording, looped as configured, at most ``max_ticks`` of them.
 
-    path: recording folder; views: the views to deliver (default all); image_scale: (0, 1].
+    path: recording folder; views: the views to deliver (default all); image_scale: (0, 1];
+    full_size_views: views delivered at their recorded size (a rectified stereo pair).
     """
 
     def __init__(self, path: str | Path, *, views: Sequence[str] = (), loop: LoopMode = "none",
-                 image_scale: float = 1.0, max_ticks: int | None = None) -> None:
+                 image_scale: float = 1.0, max_ticks: int | None = None,
+                 full_size_views: Sequence[str] = ()) -> None:
         if not 0.0 < image_scale <= 1.0:
             raise ConfigError(f"image_scale is {image_scale}; accepted: (0, 1]")
         self.recording: Recording = open_recording(path, views=list(views) or None)
@@ -82,8 +89,9 @@ class RecordingSource:
         self.image_scale = image_scale
         self.max_ticks = max_ticks
         self.fps = self.recording.info.fps
+        self.full_size_views = tuple(full_size_views)
         self.rig = scaled_rig(self.recording.rig.select(self.views), self.recording.sizes,
-                              image_scale)
+                              image_scale, self.full_size_views)
         self.report = SourceReport()
         self._cache: list[tuple[int, dict[str, NDArray[np.uint8]]]] = []
 
@@ -101,7 +109,8 @@ class RecordingSource:
                 self.report.notes.append(f"frames {expected}..{rf.frame_index - 1} skipped by "
                                          "the reader (corrupt or wrong size)")
             expected = rf.frame_index + 1
-            views = {k: _scaled(np.asarray(v), self.image_scale) for k, v in rf.views.items()}
+            views = {k: _scaled(np.asarray(v), 1.0 if k in self.full_size_views
+                                else self.image_scale) for k, v in rf.views.items()}
             if self.loop != "none":
                 self._cache.append((rf.frame_index, views))
             yield rf.frame_index, views

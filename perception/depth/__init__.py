@@ -1,0 +1,1 @@
+"""Stereo depth in the loop: a rectified pair → SGBM disparity → world points (`DepthCloud`)."""
