@@ -49,10 +49,6 @@ def run(args: argparse.Namespace) -> int:
         for warning in checked.warnings:
             print(f"warning: {warning}")
         if cfg.depth.enabled:
-            from hri.pipeline.depth import recording_views
-
-            if cfg.source.kind == "recording":
-                recording_views(cfg)  # the pair must be views of the recording
             print(f"depth: pair {cfg.depth.left}/{cfg.depth.right}, background "
                   f"{cfg.depth.background}; missing, late or invalid depth brakes")
         r = cfg.ros2

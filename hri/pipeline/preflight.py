@@ -2,9 +2,9 @@
 
 `hri run` (and `hri run --check`) builds the parts each node builds from ``cell.toml`` without
 starting them: the recording and its views, the arm's task against its joint limits, the safety
-node's calibration from ``[safety].profile``, the cell's key folder (read, never created
-here). A problem found here stops the daemon before it starts; found by a node, it would
-restart that node until the supervisor gives up.
+node's calibration from ``[safety].profile``, a depth cell's stereo pair and background, the
+cell's key folder (read, never created here). A problem found here stops the daemon before it
+starts; found by a node, it would restart that node until the supervisor gives up.
 """
 
 from __future__ import annotations
@@ -67,6 +67,14 @@ def preflight(cfg: CellConfig) -> Preflight:
     if cfg.perception.detector == "keypoints2d" and not scene.source.recording.info.keypoints2d:
         problems.append(f"[perception].detector 'keypoints2d' needs a recording with 2D "
                         f"keypoints; {cfg.source.path} has none (accepted: 'people', 'network')")
+    if cfg.depth.enabled:  # the pair is rectified, the background readable
+        from hri.pipeline.depth import make_depth_stage, make_occupancy
+
+        try:
+            make_depth_stage(cfg.depth, scene.source.rig)
+            make_occupancy(cfg.depth, scene.source.rig)
+        except HriError as exc:
+            problems.append(f"[depth]: {exc}")
     try:
         WaypointCycle.for_task(scene.robot, cfg.task)
     except HriError as exc:
