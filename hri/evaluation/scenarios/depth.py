@@ -4,7 +4,9 @@ At the depth rate the scenario's ground-truth people (their body capsules) and t
 plant's state are rendered by MuJoCo (`control.sim.stereo_camera`), the depth stage runs SGBM
 on the two images (`perception.depth`), and the unexplained-occupancy stage
 (`control.safety.occupancy`) removes the empty cell's background, the arm (self-filter at the
-rendered state) and the people perception delivered for that frame. The UNKNOWN capsules left
+rendered state) and the people perception delivered for that same frame (only that frame's:
+hitboxes of an earlier one would explain away a person perception has lost since, while the
+controller guards the newer set without them). The UNKNOWN capsules left
 reach the controller ``latency_s`` after the frame's capture, like perception; a cell with
 depth brakes while it has none (before the first frame, or when the newest is invalid).
 
@@ -37,6 +39,8 @@ from perception.depth.stage import DepthParams, DepthStage
 FloatArray = NDArray[np.float64]
 PEOPLE_CAPACITY = 40
 """Person capsules the rendered cell holds (20 per person: two people)."""
+SAME_FRAME_S = 1e-6
+"""Stamps this close [s] are one camera frame (depth and pose views are captured together)."""
 CELL_MIN = (-2.5, -4.2, 0.03)
 CELL_MAX = (4.0, 4.2, 2.9)
 """The monitored volume [m, world]: where the scenario people go (x ≤ 3.5 m, |y| ≤ 3.5 m),
@@ -108,8 +112,8 @@ class DepthFeed:
     """Captures depth frames during a run and hands the controller the newest delivered one.
 
     truth: the people's ground-truth capsules on the control grid (period dt [s]);
-    observations: the scenario's perceived frames (the hitboxes that explain each depth frame
-    are those of the perceived frame at its stamp, or the newest before it).
+    observations: the scenario's perceived frames (the hitboxes that explain a depth frame are
+    those perceived in the same frame; a frame perception missed explains nothing).
     """
 
     def __init__(self, cfg: SuiteDepth, truth: TrueCapsules, dt: float,
@@ -134,8 +138,11 @@ class DepthFeed:
         """Per captured frame: the UNKNOWN capsules it made."""
 
     def _explained_by(self, stamp_s: float) -> HitboxArrays:
-        i = int(np.searchsorted(self._stamps, stamp_s + 1e-9)) - 1
-        return self._perceived[i] if i >= 0 else HitboxArrays.empty(stamp_s)
+        """Return the hitboxes perceived in the frame captured at stamp_s, or none."""
+        i = int(np.searchsorted(self._stamps, stamp_s + SAME_FRAME_S)) - 1
+        if i >= 0 and abs(self._stamps[i] - stamp_s) <= SAME_FRAME_S:
+            return self._perceived[i]
+        return HitboxArrays.empty(stamp_s)
 
     def capture(self, i: int, q: FloatArray) -> None:
         """Capture the depth frame due at control cycle i (time i·dt), the arm at q."""

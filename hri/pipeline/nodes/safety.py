@@ -4,8 +4,8 @@ The hitboxes are what the controller guards against; the heat-map (allowed speed
 around the arm) is published at a lower rate for the recorder and for tools. In a cell with
 depth it also turns each `DepthCloud` into the `Occupancy` no skeleton, background or robot
 link explains (`control.safety.occupancy`), with the cloud's stamp: the hitboxes of the same
-frame explain it (it waits ``depth_wait_s`` for them), the arm state nearest its stamp filters
-the robot out.
+frame, and only those, explain it (it waits ``depth_wait_s`` for them), the arm state nearest
+its stamp filters the robot out.
 """
 
 from __future__ import annotations
@@ -43,6 +43,9 @@ from hri.pipeline.nodes.lockstep import pull
 from hri.pipeline.window import SampleWindow
 from hri.transport.keys import Topic
 from hri.transport.session import Node, TypedPublisher, TypedSubscriber
+
+SAME_FRAME_S = 1e-6
+"""Stamps this close [s] are one camera frame (the depth pair and the pose views)."""
 
 
 def safety_calibration(cfg: SafetyConfig, k_sigma: float) -> UncertaintyCalibration:
@@ -261,9 +264,15 @@ class SafetyNode:
                                    stamp_s - arm.stamp_s, self.occupancy.params.self_margin)
 
     def process_depth(self, cloud: DepthCloud) -> Occupancy:
-        """Judge one depth cloud with the newest hitboxes at or before its stamp; publish."""
+        """Judge one depth cloud with the hitboxes of its own frame; publish its occupancy.
+
+        Only the same frame's hitboxes explain it: an earlier set would explain away a person
+        perception has lost since (the controller then guards the newer set, without them).
+        A frame perception withheld explains nothing (everything it saw is unexplained).
+        """
         assert self.occupancy is not None, "process_depth needs the node's occupancy stage"
-        people = next((h for h in reversed(self._recent) if h.stamp_s <= cloud.stamp_s + 1e-9),
+        people = next((h for h in reversed(self._recent)
+                       if abs(h.stamp_s - cloud.stamp_s) <= SAME_FRAME_S),
                       HitboxArrays.empty(cloud.stamp_s))
         robot = self._robot_at(cloud.stamp_s)
         res = self.occupancy(cloud, people, robot)
