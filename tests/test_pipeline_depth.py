@@ -35,7 +35,7 @@ from hri.pipeline.config import (
 from hri.pipeline.depth import occupancy_params, pose_views, source_views
 from hri.pipeline.nodes.controller import ControllerNode, task_path
 from hri.pipeline.nodes.depth_gate import DepthGate
-from hri.pipeline.nodes.perception import Detector, ViewKeypoints
+from hri.pipeline.nodes.perception import Detector, PerceptionNode, ViewKeypoints
 from hri.pipeline.nodes.safety import SafetyNode, safety_params
 from hri.pipeline.nodes.source import SourceItem
 from hri.pipeline.replay import run_replay
@@ -228,3 +228,31 @@ def test_replay_with_depth_guards_the_person_the_pose_stage_misses(stereo_record
     dark = run_replay(cfg, max_frames=24, configure=no_depth)
     moving = dark.watchdog["ok"] + dark.watchdog["limited"] + dark.watchdog["stopped"]
     assert moving == 0 and dark.watchdog["no_depth"] > 0  # a depth cell brakes without depth
+
+
+def test_depth_runs_on_every_nth_frame() -> None:
+    oakd = REPO / "datasets" / "stereodemo_oakd"
+    if not (oakd / "selfie_left.png").is_file():
+        pytest.skip("run `python datasets/build.py` (tools/setup.sh does)")
+    import cv2
+
+    from hri.pipeline.config import PerceptionConfig
+    from perception.calibration import Rig, load_calibration
+    from perception.depth.stage import DepthStage
+    from perception.recording import RigFrame
+
+    pair = load_calibration(oakd / "stereodemo_calibration.json")
+    rig = Rig((replace(pair.cameras[0], name="pose"), *pair.cameras))
+    views = {"left": cv2.imread(str(oakd / "selfie_left.png")),
+             "right": cv2.imread(str(oakd / "selfie_right.png"))}
+    node = PerceptionNode(PerceptionConfig(detector="keypoints2d"), rig, _Blind(),
+                          depth=DepthStage(pair), depth_every=2)
+    assert node.rig.names == ("pose",)  # the pair is no pose view
+    got = [node.step(SourceItem(RigFrame(views=views, stamp_s=0.1 * k, frame_index=k), k))
+           for k in range(5)]
+    node.close()
+    assert [r.depth is not None for r in got] == [True, False, True, False, True]
+    assert node.counters.depth_frames == 3 and got[2].depth.cloud.stamp_s == 0.2  # type: ignore
+    assert from_mapping({"depth": {**PAIR, "every": 3}}).depth.every == 3
+    with pytest.raises(ConfigError, match=r"\[depth\].every is 0; accepted range"):
+        from_mapping({"depth": {**PAIR, "every": 0}})

@@ -304,7 +304,10 @@ class DepthConfig:
     pair, posed in the world like the pose views; they are not pose views and are not shrunk
     by ``[source].image_scale``); scale: the pair is shrunk by this before SGBM;
     num_disparities, block_size: SGBM's search range [px at that scale] and window;
-    max_depth_m: farther points are dropped; voxel_m: the cloud's voxel [m].
+    max_depth_m: farther points are dropped; voxel_m: the cloud's voxel [m]; every: the depth
+    stage runs on every n-th perception frame (its cost per frame is the pose stage's order:
+    a 30 Hz pose stage keeps depth at 10 Hz with 3; the occupancy must still arrive within
+    ``[safety].max_perception_age_s``).
 
     background: ``"start"`` — the first ``background_frames`` depth frames are the empty
     cell (nobody may be in view then; the arm is filtered out) — or the path of a recording
@@ -323,6 +326,7 @@ class DepthConfig:
     block_size: int = 5
     max_depth_m: float = 6.0
     voxel_m: float = 0.05
+    every: int = 1
     background: str = "start"
     background_frames: int = 5
     min_valid_fraction: float = 0.2
@@ -639,6 +643,7 @@ def _depth(t: Mapping[str, Any], base: Path) -> DepthConfig:
         num_disparities=nd, block_size=block,
         max_depth_m=_number(t, "max_depth_m", w, d.max_depth_m, low=0.5, high=50.0),
         voxel_m=_number(t, "voxel_m", w, d.voxel_m, low=0.005, high=0.5),
+        every=_integer(t, "every", w, d.every, low=1, high=100),
         background=background,
         background_frames=_integer(t, "background_frames", w, d.background_frames, low=1,
                                    high=1000),

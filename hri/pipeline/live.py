@@ -258,7 +258,7 @@ def run_node(name: str, cfg: CellConfig, stop: threading.Event, *,
                                 pose_rig(cfg, rig), scene.source.fps)
             perception = PerceptionNode(cfg.perception, rig, det, node,
                                         depth=make_depth_stage(cfg.depth, rig)
-                                        if cfg.depth.enabled else None)
+                                        if cfg.depth.enabled else None, depth_every=cfg.depth.every)
             frames: Iterator[SourceItem]
             pace: PaceStats | None = None
             camera: CameraSource | None = None

@@ -211,7 +211,7 @@ def run_replay(cfg: CellConfig, *, max_frames: int | None = None, realtime: bool
                                                   scene.source.fps),
                                     n["perception"],
                                     depth=make_depth_stage(cfg.depth, rig)
-                                    if cfg.depth.enabled else None)
+                                    if cfg.depth.enabled else None, depth_every=cfg.depth.every)
         safety = SafetyNode(cfg.safety, params, robot, n["safety"],
                             occupancy=make_occupancy(cfg.depth, rig)
                             if cfg.depth.enabled else None)

@@ -43,6 +43,8 @@ from hri.core.stats import summarize
 
 DEPTH_CELL = Path(__file__).resolve().parents[3] / "configs" / "depth-cell.toml"
 """The depth cell ``--depth`` runs (its recording: ``tools/render_stereo_cell.py``)."""
+DEPTH_RATE_HZ = 10.0
+"""``--depth`` runs the depth stage at this rate (the suite's depth rate)."""
 STAGES = ("frame_age", "perception", "safety", "to_controller", "to_arm")
 
 
@@ -92,6 +94,9 @@ def bench_config(args: argparse.Namespace) -> Any:
         perc = replace(perc, threads=args.threads)
     if args.keypoints is not None:
         perc = replace(perc, keypoints=args.keypoints)
+    if cfg.depth.enabled:  # depth at DEPTH_RATE_HZ whatever the pose stage's rate
+        cfg = replace(cfg, depth=replace(cfg.depth, every=max(
+            1, round(args.rate_hz / DEPTH_RATE_HZ))))
     return replace(cfg, perception=perc)
 
 
@@ -360,7 +365,8 @@ def _report(args: argparse.Namespace, marks: Marks, delivered: int, dropped: int
         occ = [marks["occupied"][s] - s for s in marks["applied"] if s in marks["occupied"]]
         o = summarize(np.asarray(occ) * 1e3)
         depth = {"stamp_to_occupancy_ms": {"p50": o["p50"], "p99": o["p99"], "n": o["n"]},
-                 "pair": list(cfg.depth.views), "scale": cfg.depth.scale}
+                 "pair": list(cfg.depth.views), "scale": cfg.depth.scale,
+                 "rate_hz": input_hz / cfg.depth.every}
     return {
         "latency_ms": {"p50": lat["p50"], "p99": lat["p99"], "max": lat["max"],
                        "n": lat["n"]},

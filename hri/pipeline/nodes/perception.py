@@ -277,16 +277,20 @@ class PerceptionNode:
     observers: sinks (e.g. the rerun recorder) that receive each frame and its result in-process —
     images and 2D keypoints never travel over zenoh. depth: the cell's depth stage; its
     stereo views are not pose views (``rig`` may hold them: they are left out), and each
-    frame's `DepthCloud` is published on ``Topic.DEPTH`` after the frame's skeletons.
+    frame's `DepthCloud` (every ``depth_every``-th frame) is published on ``Topic.DEPTH``
+    after the frame's skeletons.
     """
 
     def __init__(self, cfg: PerceptionConfig, rig: Rig, detector: Detector,
                  node: Node | None = None, *, clock: Callable[[], float] = time.perf_counter,
                  max_gap_s: float = 0.5, velocity_alpha: float = 0.3,
-                 depth: DepthStage | None = None) -> None:
+                 depth: DepthStage | None = None, depth_every: int = 1) -> None:
         self.cfg = cfg
         self.depth = depth
         self._pair: tuple[str, ...] = depth.names if depth is not None else ()
+        if depth_every < 1:
+            raise ConfigError(f"depth_every is {depth_every}; accepted: an integer >= 1")
+        self._depth_every = depth_every
         self.rig = rig.select([n for n in rig.names if n not in self._pair])
         self.detector = detector
         self.counters = PerceptionCounters()
@@ -401,7 +405,7 @@ class PerceptionNode:
         t0 = self._clock()
         self.counters.frames += 1
         pending: Future[DepthResult | str | None] | None = None
-        if self.depth is not None:
+        if self.depth is not None and (self.counters.frames - 1) % self._depth_every == 0:
             # The pair's depth runs beside the pose stage (SGBM and open3d release the GIL).
             if self._pool is None:
                 self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="depth")
