@@ -69,6 +69,7 @@ def config_json(options: RunOptions) -> dict[str, Any]:
             "image_height": c.image_height, "input_size": [c.input_width, c.input_height],
             "flip": c.flip, "schedule": c.schedule, "full_every": c.full_every,
             "keypoints": c.keypoints, "crop_scale": c.crop.scale,
+            "network_every": c.network_every, "motion": c.motion is not None,
             "kcf_scale": c.tracking.kcf_scale, "fragment_gate_px": c.fragment_gate_px,
             "people_config_sha256": people_config_digest(c)}
 

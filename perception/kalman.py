@@ -16,6 +16,14 @@ error tails (worst joint p95 563 → 338 mm on the Balancing eval) but withhold 
 912 of 1200 reported); the safety suite measured fewer task cycles with them (30 scenarios,
 hri/ssm-classic 1.26 against 1.32 without), since an unmeasured keypoint costs the controller
 more than a wrong one's bound, so they are off by default.
+
+Displacements: besides positions the filter fuses image displacements of a keypoint between the
+previous frame and this one (`perception.motion`), which relate two states, not one. Each
+predict keeps a clone of the positions it advanced from (stochastic cloning: the state is
+[p, v, p_prev] with their joint covariance), so a displacement is the exact linear measurement
+H·(p − p_prev) rather than a velocity of the interval's middle: under acceleration the filter
+puts part of an unexpected displacement into the velocity change over the interval, which
+leaves about half the lag of reading displacement / dt as the current velocity.
 """
 
 from __future__ import annotations
@@ -31,6 +39,7 @@ FloatArray = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]
 
 CHI2_3DOF_999 = 16.266  # 99.9 % quantile of χ²(3): the gate of one keypoint update
+CHI2_2DOF_999 = 13.816  # 99.9 % quantile of χ²(2): the gate of one view's displacement
 
 
 @dataclass(frozen=True)
@@ -54,7 +63,7 @@ class KalmanParams:
     The defaults are the people pipeline's (`perception.people.PeopleConfig.kalman`).
     """
 
-    accel_std: float = 4.0
+    accel_std: float = 2.0
     init_vel_std: float = 1.0
     gate: float = CHI2_3DOF_999
     restart_after: int = 3
@@ -110,24 +119,65 @@ def process_noise(dt: float, accel_std: float) -> FloatArray:
                      [q * dt**2 / 2 * I3, q * dt * I3]])
 
 
+def _augment(dt: float) -> FloatArray:
+    """Return A (9, 6): [p, v] → [p', v', p] over dt [s] (the step plus the clone)."""
+    A = np.zeros((9, 6))
+    A[:6] = transition(dt)
+    A[6:, :3] = np.eye(3)
+    return A
+
+
+def _joseph(P: FloatArray, K: FloatArray, H: FloatArray, R: FloatArray) -> FloatArray:
+    """(I − KH) P (I − KH)ᵀ + K R Kᵀ per keypoint: P (n, m, m), K (n, m, d), H (n, d, m)."""
+    IKH = np.eye(P.shape[1])[None] - K @ H
+    out: FloatArray = IKH @ P @ IKH.transpose(0, 2, 1) + K @ R @ K.transpose(0, 2, 1)
+    return out
+
+
 class KeypointKalman:
-    """Kalman filters of n keypoints, advanced to measurement times given by the caller."""
+    """Kalman filters of n keypoints, advanced to measurement times given by the caller.
+
+    x (n, 6) and P (n, 6, 6) are the current [position, velocity] estimate; the clone of the
+    positions at the previous predict (`clone_stamp_s`) lives beside them in the augmented
+    state, where `clone_ok` says it is still that keypoint's (a restart breaks the link).
+    """
 
     def __init__(self, n: int = 18, params: KalmanParams | None = None) -> None:
         self.params = params if params is not None else KalmanParams()
         self.n = n
-        self.x = np.zeros((n, 6))
-        self.P = np.tile(np.eye(6), (n, 1, 1))
+        self._xa = np.zeros((n, 9))
+        self._Pa = np.tile(np.eye(9), (n, 1, 1))
         self.initialised = np.zeros(n, dtype=bool)
+        self.clone_ok = np.zeros(n, dtype=bool)
+        self.clone_stamp_s: float | None = None
         self.last_update_s = np.full(n, -np.inf)
         self.misses = np.zeros(n, dtype=np.int64)
         self.support = np.zeros(n, dtype=np.int64)  # updates in a row since the last start
         self.updates = 0  # update calls so far
         self.stamp_s: float | None = None
         self.gated = 0  # total updates dropped by the gate
+        self.displacements_gated = 0  # view displacements dropped by their gate
+
+    @property
+    def x(self) -> FloatArray:
+        """State (n, 6): position [m], velocity [m/s]."""
+        return self._xa[:, :6]
+
+    @property
+    def P(self) -> FloatArray:
+        """State covariance (n, 6, 6)."""
+        return self._Pa[:, :6, :6]
+
+    @property
+    def clone(self) -> FloatArray:
+        """Positions (n, 3) [m] at clone_stamp_s, as now estimated (valid where clone_ok)."""
+        return self._xa[:, 6:]
 
     def predict(self, stamp_s: float) -> None:
-        """Advance every keypoint to stamp_s [s] (no-op for the first call)."""
+        """Advance every keypoint to stamp_s [s], cloning the positions it leaves.
+
+        The first call only sets the time.
+        """
         if self.stamp_s is None:
             self.stamp_s = stamp_s
             return
@@ -136,10 +186,13 @@ class KeypointKalman:
             raise InputDataError(
                 f"Kalman predict to {stamp_s} s is before the filter time {self.stamp_s} s; "
                 "accepted: non-decreasing stamps")
-        if dt > 0:
-            F = transition(dt)
-            self.x = self.x @ F.T
-            self.P = F @ self.P @ F.T + process_noise(dt, self.params.accel_std)
+        A = _augment(dt)
+        self._xa = self._xa[:, :6] @ A.T
+        Pa = A @ self._Pa[:, :6, :6] @ A.T
+        Pa[:, :6, :6] += process_noise(dt, self.params.accel_std)
+        self._Pa = Pa
+        self.clone_ok = self.initialised.copy()
+        self.clone_stamp_s = self.stamp_s
         self.stamp_s = stamp_s
 
     def update(self, z: FloatArray, R: FloatArray, valid: BoolArray) -> BoolArray:
@@ -157,8 +210,8 @@ class KeypointKalman:
         first = self.updates == 0
         self.updates += 1
         stale = (self.stamp_s - self.last_update_s) > self.params.max_age_s
-        innov = z - self.x[:, :3]
-        S = self.P[:, :3, :3] + R
+        innov = z - self._xa[:, :3]
+        S = self._Pa[:, :3, :3] + R
         S_inv = np.linalg.inv(S)
         d2 = np.einsum("ki,kij,kj->k", innov, S_inv, innov)
         pass_gate = ok & self.initialised & (d2 <= self.params.gate)
@@ -170,24 +223,24 @@ class KeypointKalman:
         reacquire = pass_gate & ((self.misses > 0) | stale)
         fuse = pass_gate & ~reacquire
         if fuse.any():
-            K = self.P[:, :, :3] @ S_inv  # (n, 6, 3)
-            x_new = self.x + np.einsum("kij,kj->ki", K, innov)
-            IKH = np.tile(np.eye(6), (self.n, 1, 1))
-            IKH[:, :, :3] -= K
+            K = self._Pa[:, :, :3] @ S_inv  # (n, 9, 3)
+            H = np.zeros((self.n, 3, 9))
+            H[:, :, :3] = np.eye(3)
             # Joseph form: stays symmetric positive definite (matches filterpy's update)
-            P_new = IKH @ self.P @ IKH.transpose(0, 2, 1) + K @ R @ K.transpose(0, 2, 1)
-            self.x = np.where(fuse[:, None], x_new, self.x)
-            self.P = np.where(fuse[:, None, None], P_new, self.P)
+            self._fuse(fuse, self._xa + np.einsum("kij,kj->ki", K, innov),
+                       _joseph(self._Pa, K, H, R))
         fresh = start | restart | reacquire
         if fresh.any():
-            v0 = self.params.init_vel_std**2 * np.eye(3)
-            P0 = np.zeros((self.n, 6, 6))
+            x0 = self._xa.copy()
+            x0[:, :3], x0[:, 3:6] = z, 0.0
+            P0 = np.zeros((self.n, 9, 9))
             P0[:, :3, :3] = R
-            P0[:, 3:, 3:] = v0
-            self.x = np.where(fresh[:, None], np.concatenate([z, np.zeros_like(z)], 1), self.x)
-            self.P = np.where(fresh[:, None, None], P0, self.P)
+            P0[:, 3:6, 3:6] = self.params.init_vel_std**2 * np.eye(3)
+            P0[:, 6:, 6:] = self._Pa[:, 6:, 6:]  # the clone no longer relates to the state
+            self._fuse(fresh, x0, P0)
             self.misses[fresh] = 0
             self.initialised |= fresh
+            self.clone_ok &= ~fresh
         used = fuse | fresh
         # support: a fusion adds one; a start counts as one, or as confirmed in the first update
         confirmed = self.params.confirm_updates
@@ -197,6 +250,44 @@ class KeypointKalman:
             self.support = np.where(failed & ~restart, 0, self.support)
         self.last_update_s = np.where(used, self.stamp_s, self.last_update_s)
         return np.asarray(used)
+
+    def update_displacement(self, H_px: FloatArray, dz: FloatArray, R: FloatArray,
+                            valid: BoolArray, gate: float = CHI2_2DOF_999) -> BoolArray:
+        """Fuse one view's image displacements since the clone: dz = H_px·(p − p_prev) + noise.
+
+        H_px (n, 2, 3): the view's projection Jacobian at the keypoint [px/m] (times the
+        measured flow gain); dz (n, 2): measured displacement [px] (undistorted); R (n, 2, 2)
+        [px²]; valid (n,). A displacement whose Mahalanobis² exceeds gate is dropped (counted
+        in `displacements_gated`). Returns which keypoints were fused.
+        """
+        H_px = np.asarray(H_px, dtype=np.float64)
+        dz = np.asarray(dz, dtype=np.float64)
+        R = np.asarray(R, dtype=np.float64)
+        ok = np.asarray(valid, dtype=bool) & self.initialised & self.clone_ok \
+            & np.all(np.isfinite(dz), axis=1) \
+            & np.all(np.isfinite(H_px.reshape(self.n, -1)), axis=1) \
+            & np.all(np.isfinite(R.reshape(self.n, -1)), axis=1)
+        if not ok.any():
+            return np.asarray(ok)
+        H = np.zeros((self.n, 2, 9))
+        H[:, :, :3] = H_px
+        H[:, :, 6:] = -H_px
+        innov = dz - np.einsum("kij,kj->ki", H, self._xa)
+        PHt = self._Pa @ H.transpose(0, 2, 1)  # (n, 9, 2)
+        S = H @ PHt + R
+        S_inv = np.linalg.inv(np.where(ok[:, None, None], S, np.eye(2)))
+        d2 = np.einsum("ki,kij,kj->k", innov, S_inv, innov)
+        fuse = ok & (d2 <= gate)
+        self.displacements_gated += int((ok & ~fuse).sum())
+        if fuse.any():
+            K = PHt @ S_inv
+            self._fuse(fuse, self._xa + np.einsum("kij,kj->ki", K, innov),
+                       _joseph(self._Pa, K, H, R))
+        return np.asarray(fuse)
+
+    def _fuse(self, mask: BoolArray, x: FloatArray, P: FloatArray) -> None:
+        self._xa = np.where(mask[:, None], x, self._xa)
+        self._Pa = np.where(mask[:, None, None], P, self._Pa)
 
     def state(self) -> KeypointState:
         """Return the current estimate (at the time of the last predict)."""

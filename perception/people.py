@@ -44,6 +44,15 @@ from perception.association import (
 )
 from perception.calibration import CameraModel, Rig
 from perception.kalman import KalmanParams, KeypointKalman
+from perception.motion import (
+    Displacement,
+    KeypointFlow,
+    MotionParams,
+    MotionStage,
+    carry_keypoints,
+    carry_tracks,
+    displacements,
+)
 from perception.pose.estimator import PoseEstimator
 from perception.pose.movenet import CropParams, TopDownEstimator
 from perception.pose.types import Detections2D, Pose2D
@@ -60,7 +69,7 @@ Schedule = Literal["all", "alternate"]
 SCHEDULES: tuple[Schedule, ...] = ("all", "alternate")
 KeypointSource = Literal["openpose", "movenet"]
 KEYPOINT_SOURCES: tuple[KeypointSource, ...] = ("openpose", "movenet")
-STAGES = ("resize", "tracking", "network", "grouping", "crops", "association",
+STAGES = ("resize", "motion", "tracking", "network", "grouping", "crops", "association",
           "triangulation", "kalman")
 
 
@@ -100,7 +109,12 @@ class PeopleConfig:
     fragment_gate_px: a tracked person's missing parts are taken from other (untracked)
     detections of the view within this distance [px] of the track's prediction (0 = off);
     depth_rel_std: relative std of a depth-map value (for keypoints placed by depth);
-    lost_s / reid_s / reid_m: see the module docstring.
+    lost_s / reid_s / reid_m: see the module docstring;
+    network_every: the keypoint networks (finder and crops) run on every n-th frame only; the
+    frames between are carried by the image motion and the Kalman, so keypoints and
+    velocities come at camera rate from networks at a fraction of it;
+    motion: the image-motion stage (`perception.motion`): keypoints carried by flow between
+    network passes and displacements fused by the Kalman (None: off, the Kalman alone).
     """
 
     image_height: int = 480
@@ -113,6 +127,7 @@ class PeopleConfig:
     flip: bool = False
     schedule: Schedule = "alternate"
     full_every: int = 30
+    network_every: int = 1
     roi_margin: float = 0.15
     min_views_new: int = 2
     min_keypoints: int = 6
@@ -132,6 +147,7 @@ class PeopleConfig:
     triangulation: TriangulationParams = field(
         default_factory=lambda: TriangulationParams(max_reproj_px=6.0, sigma_px=3.0))
     kalman: KalmanParams = field(default_factory=KalmanParams)
+    motion: MotionParams | None = field(default_factory=MotionParams)
 
     def __post_init__(self) -> None:
         if self.schedule not in SCHEDULES:
@@ -139,6 +155,9 @@ class PeopleConfig:
         if self.keypoints not in KEYPOINT_SOURCES:
             raise InputDataError(f"keypoints {self.keypoints!r}; accepted: "
                                  f"{choices(KEYPOINT_SOURCES)}")
+        if self.network_every < 1:
+            raise InputDataError(f"PeopleConfig.network_every is {self.network_every}; "
+                                 "accepted: >= 1")
         if self.image_height < 0 or self.full_every < 1 or self.min_views_new < 2:
             raise InputDataError("PeopleConfig: image_height >= 0, full_every >= 1 and "
                                  "min_views_new >= 2 are required")
@@ -168,7 +187,8 @@ class PeopleResult:
     """The output of one frame: every published person, the subject's id, where time went.
 
     stages_ms: stage name → milliseconds spent in this frame; network_views: views the
-    network ran on; skipped: why the frame was skipped ("" when processed).
+    network ran on; skipped: why the frame was skipped ("" when processed); displacements:
+    3D track id → view → the flow measurements of its keypoints this frame (for evaluation).
     """
 
     skeletons: SkeletonSet
@@ -176,6 +196,7 @@ class PeopleResult:
     stages_ms: Mapping[str, float]
     network_views: tuple[str, ...]
     skipped: str = ""
+    displacements: Mapping[int, Mapping[str, Displacement]] = field(default_factory=dict)
 
 
 @dataclass
@@ -400,6 +421,7 @@ class PeoplePipeline:
             if len(self.estimators) > 1 else None
         self.trackers = {v: ViewTracker(v, cfg.tracking) for v in self.views}
         self.people = Tracks3D(cfg, look_at_point(cams))
+        self.motion = MotionStage(cams, cfg.motion) if cfg.motion is not None else None
         self.quality = None if cfg.view_quality is None else ViewQuality(
             len(cams), N_KEYPOINTS, cfg.view_quality)
         self.depth = dict(depth or {})
@@ -443,10 +465,21 @@ class PeoplePipeline:
         k = self._frames
         self._frames += 1
         self._last_stamp_s = frame.stamp_s
+        flows: dict[str, dict[int, KeypointFlow]] = {}
+        if self.motion is not None:
+            t_m = self._clock()
+            flows = self.motion.step(images, frame.stamp_s, {
+                n: {t.track_id: np.where((t.confidence > 0)[:, None], t.keypoints_px, np.nan)
+                    for t in tr.tracks} for n, tr in self.trackers.items()})
+            stages["motion"] = 1e3 * (self._clock() - t_m)
+        # between network frames (network_every) no keypoint network runs on a tracked view
+        network_frame = k % cfg.network_every == 0
         if cfg.keypoints == "movenet":
-            observations, network_views = self._top_down_observations(images, k, stages)
+            observations, network_views = self._top_down_observations(
+                images, k, stages, flows, network_frame)
         else:
-            observations, network_views = self._bottom_up_observations(images, k, stages)
+            observations, network_views = self._bottom_up_observations(
+                images, k, stages, flows, network_frame)
         observed_ids = [[t.track_id for t in self.trackers[v].tracks] for v in self.views]
 
         t4 = self._clock()
@@ -457,24 +490,41 @@ class PeoplePipeline:
             self._crop_targets = crop_targets(self.views, groups, observed_ids)
         t5 = self._clock()
         stages["association"] = 1e3 * (t5 - t4)
-        return self._fuse(frame, observations, preds, groups, stages, network_views, t5)
+        # a frame whose every view the flow carried: its keypoints are last frame's plus the
+        # displacements the filter fuses anyway; triangulated and fused again as positions they
+        # would count twice and outvote the next network pass that disagrees with them
+        carried = self.motion is not None and not network_frame and not network_views
+        return self._fuse(frame, observations, preds, groups, stages, network_views, t5,
+                          flows, carried)
+
+    def _full_pass_due(self, k: int, v: int) -> bool:
+        """Whether view v's network pass of frame k looks at the whole image (new people).
+
+        Counted in network frames: every full_every frames, whatever network_every is.
+        """
+        every = max(1, round(self.config.full_every / self.config.network_every))
+        return (k // self.config.network_every + v) % every == 0
 
     def _bottom_up_observations(self, images: Mapping[str, NDArray[np.uint8]], k: int,
-                                stages: dict[str, float]
+                                stages: dict[str, float],
+                                flows: Mapping[str, Mapping[int, KeypointFlow]],
+                                network_frame: bool
                                 ) -> tuple[list[list[Observation]], list[str]]:
-        """Each view's observations from the OpenPose-style network's ROI passes and KCF."""
+        """Each view's observations from the OpenPose-style network's ROI passes, flow, KCF."""
         cfg = self.config
-        # "alternate": half the views (rounded up) get the network each frame, in turn; the
-        # others ride on KCF
+        # "alternate": half the views (rounded up) get the network each network frame, in
+        # turn; the others ride on the flow and KCF (every view between network frames)
         n_views = len(self.views)
         n_run = n_views if cfg.schedule == "all" else (n_views + 1) // 2
-        run_on = {self.views[(k * n_run + i) % n_views] for i in range(n_run)}
+        n_pass = k // cfg.network_every
+        run_on = {self.views[(n_pass * n_run + i) % n_views] for i in range(n_run)} \
+            if network_frame else set()
         jobs: list[tuple[str, tuple[float, float, float, float] | None]] = []
         for v, name in enumerate(self.views):
             tr = self.trackers[name]
             if name in run_on or not tr.tracks:
                 h, w = images[name].shape[:2]
-                need_full = not tr.tracks or (k + v) % cfg.full_every == 0
+                need_full = not tr.tracks or self._full_pass_due(k, v)
                 # the ROI comes from the last boxes grown by the margin: at camera rates a
                 # person moves a few pixels per frame, far less than the margin
                 roi = None if need_full else union_box(tr.boxes(), cfg.roi_margin, w, h)
@@ -483,11 +533,16 @@ class PeoplePipeline:
         # KCF on the views the network skips runs beside the network passes (its own time
         # is what "tracking" reports, overlapped or not)
         kcf_views = [n for n in self.views if n not in network_views]
-        kcf_jobs = {n: self._pool.submit(self._kcf, n, images[n])
+        # between network frames the flow moves the boxes it followed well, KCF the others;
+        # on a network frame KCF moves the skipped views' boxes (measured: better p90)
+        flow_moved = {n: carry_tracks(self.trackers[n].tracks, flows[n]) for n in kcf_views
+                      if n in flows} if not network_frame else {}
+        kcf_jobs = {n: self._pool.submit(self._kcf, n, images[n], flow_moved.get(n, set()))
                     for n in kcf_views} if self._pool is not None else {}
         dets = self._run_network(images, jobs)
         for n in kcf_views:
-            updates, ms = kcf_jobs[n].result() if n in kcf_jobs else self._kcf(n, images[n])
+            updates, ms = kcf_jobs[n].result() if n in kcf_jobs \
+                else self._kcf(n, images[n], flow_moved.get(n, set()))
             self._counters["kcf_updates"] += updates
             stages["tracking"] += ms
         observations: list[list[Observation]] = []
@@ -507,12 +562,18 @@ class PeoplePipeline:
                 # KCF carries the tracks the network missed (occlusion) to this image
                 self._counters["kcf_updates"] += tr.predict(img, stale_only=True)
             stages["tracking"] += 1e3 * (self._clock() - t1)
+            if name in flows:  # KCF's box shift, then the keypoints the flow followed
+                carry_keypoints([t for t in tr.tracks if not t.fresh
+                                 and t.track_id not in flow_moved.get(name, set())],
+                                flows[name])
             observations.append([Observation(t.keypoints_px, t.confidence)
                                  for t in tr.tracks])
         return observations, network_views
 
     def _top_down_observations(self, images: Mapping[str, NDArray[np.uint8]], k: int,
-                               stages: dict[str, float]
+                               stages: dict[str, float],
+                               flows: Mapping[str, Mapping[int, KeypointFlow]],
+                               network_frame: bool
                                ) -> tuple[list[list[Observation]], list[str]]:
         """Each view's observations from top-down crops of the associated people.
 
@@ -521,16 +582,19 @@ class PeoplePipeline:
         the views the finder skips. Then per view: the finder's people update the box tracks,
         each crop's keypoints replace its track's, and KCF carries the tracks still stale. A
         crop that fails (the network raises, the box left the image, too few keypoints) is
-        counted and skipped: its track rides on KCF.
+        counted and skipped: its track rides on KCF. Between network frames neither runs on a
+        tracked view: the flow carries the tracks it followed well, KCF the others; on every
+        frame the keypoints the flow followed replace KCF's box shift.
         """
-        cfg = self.config
         pose_jobs = [(name, None) for v, name in enumerate(self.views)
-                     if not self.trackers[name].tracks or (k + v) % cfg.full_every == 0]
+                     if not self.trackers[name].tracks
+                     or (network_frame and self._full_pass_due(k, v))]
         crops = crop_jobs(self.views, {v: self.trackers[v].tracks for v in self.views},
-                          self._crop_targets)
+                          self._crop_targets) if network_frame else []
         finder_views = {name for name, _ in pose_jobs}
         cropped = {v: {j.track_id for j in crops if j.view == v} for v in self.views}
         moved: dict[str, set[int]] = {v: set() for v in self.views}
+        flow_moved: dict[str, set[int]] = {v: set() for v in self.views}
 
         def carry_others() -> None:
             for name in self.views:
@@ -539,7 +603,14 @@ class PeoplePipeline:
                 t0 = self._clock()
                 tr = self.trackers[name]
                 moved[name] = {t.track_id for t in tr.tracks} - cropped[name]
-                self._counters["kcf_updates"] += tr.carry(images[name], moved[name])
+                if not network_frame and name in flows:
+                    others = [t for t in tr.tracks if t.track_id in moved[name]]
+                    flow_moved[name] = carry_tracks(others, flows[name])
+                    for t in others:
+                        if t.track_id in flow_moved[name]:
+                            t.fresh = False
+                self._counters["kcf_updates"] += tr.carry(images[name],
+                                                          moved[name] - flow_moved[name])
                 stages["tracking"] += 1e3 * (self._clock() - t0)
 
         dets, poses = self._run_jobs(images, pose_jobs, crops, stages, meanwhile=carry_others)
@@ -570,6 +641,9 @@ class PeoplePipeline:
                 stale = {t.track_id for t in tr.tracks if not t.fresh} - moved[name]
             self._counters["kcf_updates"] += tr.carry(img, stale)
             stages["tracking"] += 1e3 * (self._clock() - t1)
+            if name in flows:  # KCF's box shift, then the keypoints the flow followed
+                carry_keypoints([t for t in tr.tracks if not t.fresh
+                                 and t.track_id not in flow_moved[name]], flows[name])
             observations.append([Observation(t.keypoints_px, t.confidence)
                                  for t in tr.tracks])
         return observations, [name for name, _ in pose_jobs]
@@ -627,8 +701,12 @@ class PeoplePipeline:
 
     def _fuse(self, frame: RigFrame, observations: list[list[Observation]],
               preds: list[TrackPrediction], groups: list[Group], stages: dict[str, float],
-              network_views: Sequence[str], t5: float) -> PeopleResult:
-        """Triangulate each associated group, gate it, fuse it into the 3D tracks."""
+              network_views: Sequence[str], t5: float,
+              flows: Mapping[str, Mapping[int, KeypointFlow]], carried: bool) -> PeopleResult:
+        """Triangulate each associated group, gate it, fuse it and its flow into the 3D tracks.
+
+        carried: every view's keypoints came from the flow; only its displacements are fused.
+        """
         cfg = self.config
         stamp = frame.stamp_s
         depth = self._depth_images(frame)
@@ -638,7 +716,7 @@ class PeoplePipeline:
         free = [set(range(len(o))) - {g.members[v] for g in groups
                                        if g.track_id is not None and v in g.members}
                 for v, o in enumerate(observations)]
-        for g in groups:
+        for g in () if carried else groups:
             pred = by_track.get(g.track_id) if g.track_id is not None else None
             if pred is not None and cfg.fragment_gate_px > 0:
                 for v, k in g.members.items():
@@ -679,12 +757,48 @@ class PeoplePipeline:
         t6 = self._clock()
         stages["triangulation"] = 1e3 * (t6 - t5)
 
-        self.people.update(stamp, fused)
-        stages["kalman"] = 1e3 * (self._clock() - t6)
+        moved = self._displacements(groups, flows, preds)
+        t7 = self._clock()
+        stages["motion"] += 1e3 * (t7 - t6)
+        self.people.update(stamp, fused, moved)
+        stages["kalman"] = 1e3 * (self._clock() - t7)
         return PeopleResult(self.people.publish(stamp, frame.frame_index),
-                            self.people.subject_id, stages, tuple(network_views))
+                            self.people.subject_id, stages, tuple(network_views),
+                            displacements=moved)
 
     # ------------------------------------------------------------ helpers
+
+    def _displacements(self, groups: Sequence[Group],
+                       flows: Mapping[str, Mapping[int, KeypointFlow]],
+                       preds: Sequence[TrackPrediction]
+                       ) -> dict[int, dict[str, Displacement]]:
+        """Each known 3D track's flow measurements, view by view (its groups' box tracks)."""
+        cfg = self.config.motion
+        if cfg is None or not flows:
+            return {}
+        by_track = {p.track_id: p for p in preds}
+        out: dict[int, dict[str, Displacement]] = {}
+        for g in groups:
+            pred = by_track.get(g.track_id) if g.track_id is not None else None
+            trk = self.people.track(g.track_id) if pred is not None else None
+            if pred is None or trk is None:
+                continue
+            kf = trk.kalman
+            known = pred.valid & kf.clone_ok
+            if not known.any():
+                continue
+            views: dict[str, Displacement] = {}
+            for v, k in g.members.items():
+                name = self.views[v]
+                box = self.trackers[name].tracks[k]
+                flow = flows.get(name, {}).get(box.track_id)
+                if flow is None or flow.t0_s != kf.clone_stamp_s:
+                    continue
+                views[name] = displacements(self.cameras[v], flow, pred.points, kf.clone,
+                                            known, cfg)
+            if views:
+                out[pred.track_id] = views
+        return out
 
     def _depth_images(self, frame: RigFrame) -> dict[str, NDArray[np.float32]]:
         out = {}
@@ -699,9 +813,9 @@ class PeoplePipeline:
             out[cam.name] = img
         return out
 
-    def _kcf(self, view: str, image: NDArray[np.uint8]) -> tuple[int, float]:
+    def _kcf(self, view: str, image: NDArray[np.uint8], moved: set[int]) -> tuple[int, float]:
         t0 = self._clock()
-        n = self.trackers[view].predict(image)
+        n = self.trackers[view].predict(image, moved=moved)
         return n, 1e3 * (self._clock() - t0)
 
     def _run_network(self, images: Mapping[str, NDArray[np.uint8]],
@@ -796,9 +910,24 @@ class Tracks3D:
         return next((t for t in self.tracks if t.track_id == track_id), None)
 
     def update(self, stamp_s: float,
-               fused: Sequence[tuple[int | None, Triangulated, int]]) -> None:
-        """Fuse this frame's people: (track id or None for a new person, points, n views)."""
+               fused: Sequence[tuple[int | None, Triangulated, int]],
+               moved: Mapping[int, Mapping[str, Displacement]] | None = None) -> None:
+        """Fuse this frame's people: (track id or None for a new person, points, n views).
+
+        moved: track id → view → flow displacements of its keypoints since the last frame
+        (fused first: the position gate then sees a prediction that knows the motion).
+        """
         by_id = {t.track_id: t for t in self.tracks}
+        motion = self.config.motion
+        if motion is not None and motion.fuse:
+            for moved_id, views in (moved or {}).items():
+                trk = by_id.get(moved_id)
+                if trk is None:
+                    continue
+                for d in views.values():
+                    if trk.kalman.update_displacement(d.H_px, d.dz_px, d.R_px2, d.valid,
+                                                      motion.gate).any():
+                        trk.last_seen_s = stamp_s
         for track_id, tri, n_views in fused:
             known = by_id.get(track_id) if track_id is not None else None
             if known is None:

@@ -9,7 +9,7 @@ with the box, so a view the network skipped this frame still contributes observa
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Container, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -145,14 +145,19 @@ class ViewTracker:
         self.tracks: list[BoxTrack] = []
         self._next_id = 0
 
-    def predict(self, image: NDArray[np.uint8], *, stale_only: bool = False) -> int:
+    def predict(self, image: NDArray[np.uint8], *, stale_only: bool = False,
+                moved: Container[int] = ()) -> int:
         """Move boxes with KCF to this image and shift their keypoints with them.
 
         stale_only: only the tracks this image's network pass did not refresh (a KCF update
-        costs milliseconds; a refreshed box needs none). Returns the number of KCF updates.
+        costs milliseconds; a refreshed box needs none); moved: ids of tracks already moved to
+        this image (by the flow), which KCF leaves alone. Returns the number of KCF updates.
         """
+        for t in self.tracks:
+            if t.track_id in moved:
+                t.fresh = False
         return self.carry(image, {t.track_id for t in self.tracks
-                                  if not (stale_only and t.fresh)})
+                                  if not (stale_only and t.fresh) and t.track_id not in moved})
 
     def carry(self, image: NDArray[np.uint8], track_ids: set[int]) -> int:
         """Move the boxes of these tracks with KCF to this image (see `predict`)."""

@@ -109,6 +109,7 @@ def evaluate_cell(config_path: Path, ticks: int = DEFAULT_TICKS,
     result["views"] = list(src.views)
     result["cell"] = {
         "config": str(config_path), "ticks": ticks, "every": every,
+        "network_every": cfg.perception.network_every,
         "sample_rate_hz": src.fps / every, "loop": cfg.source.loop,
         "image_scale": cfg.source.image_scale, "settle_s": settle_s,
         "loops_played": src.report.loops,

@@ -24,6 +24,7 @@ import numpy as np
 from hri.core.errors import InputDataError
 from hri.core.messages import KEYPOINT_NAMES, Skeleton3D
 from perception.builder import RunOptions, config_json, make_estimators, make_top_down
+from perception.motion import MotionParams, flow_velocity
 from perception.people import PROFILES, SCHEDULES, STAGES, PeoplePipeline
 from perception.pose.backend import BACKENDS, PRECISIONS
 from perception.recording import TRC_TO_COCO18, Recording, RigFrame, open_recording
@@ -119,6 +120,10 @@ def score(rec: Recording, pipe: PeoplePipeline, options: RunOptions,
     deltas: list[np.ndarray] = []  # (12, 3) estimate − reference [m]
     stds: list[np.ndarray] = []  # (12,) reported position std (largest axis) [m], NaN if none
     vdeltas: list[np.ndarray] = []  # (12, 3) velocity estimate − reference velocity [m/s]
+    # the flow alone (least squares over the views' displacements): − central / backward
+    # difference of the reference (NaN where fewer than two views measured it)
+    fdeltas: list[np.ndarray] = []
+    fbdeltas: list[np.ndarray] = []
     vstds: list[np.ndarray] = []  # (12,) reported velocity std (largest axis) [m/s], NaN if none
     ref_vel = reference_velocity(ref, rec.info.fps)
     subject_ids: list[int] = []
@@ -173,6 +178,13 @@ def score(rec: Recording, pipe: PeoplePipeline, options: RunOptions,
         vdeltas.append(np.where(vscored[:, None], subj.velocity[kp_idx] - vref, np.nan))
         vstds.append(np.where(vscored, _largest_std(subj.velocity_covariance, kp_idx), np.nan))
         subject_ids.append(subj.track_id)
+        fv, fok = flow_velocity(list(res.displacements.get(subj.track_id, {}).values()))
+        fscored = (fok[kp_idx] & vscored)[:, None]
+        fdeltas.append(np.where(fscored, fv[kp_idx] - vref, np.nan))
+        if row >= 1:
+            vback = played_frame.direction * (ref[row, ref_idx] - ref[row - 1, ref_idx]) \
+                * rec.info.fps
+            fbdeltas.append(np.where(fscored, fv[kp_idx] - vback, np.nan))
 
     all_err = np.array(errors).reshape(-1, len(EVAL_JOINTS)) * 1e3
     flat = all_err[np.isfinite(all_err)]
@@ -221,6 +233,9 @@ def score(rec: Recording, pipe: PeoplePipeline, options: RunOptions,
                         for x in row] for row in stds],
         },
         "velocity_error_mps": _velocity_summary(vdeltas),
+        # what the flow measures alone, on the joint-frames where two views or more have it
+        "flow_only_velocity_error_mps": _velocity_summary(fdeltas),
+        "flow_only_velocity_error_backward_mps": _velocity_summary(fbdeltas),
         # per scored frame and joint: Kalman velocity − reference velocity (central difference
         # of the reference at the recording's rate) [m/s] in the world frame, and the
         # pipeline's reported velocity std [m/s] (sqrt of the largest eigenvalue of
@@ -312,6 +327,12 @@ def add_pipeline_arguments(parser: argparse.ArgumentParser) -> None:
                         help="average the network over the input and its mirror (2x cost)")
     parser.add_argument("--schedule", choices=SCHEDULES, default=None,
                         help="network on every view each frame, or one view per frame")
+    parser.add_argument("--network-every", type=int, default=None,
+                        help="run the network on every n-th frame only; the flow and the "
+                             "Kalman carry the frames between (default 1)")
+    parser.add_argument("--motion", action=argparse.BooleanOptionalAction, default=None,
+                        help="the image-motion stage (flow-carried keypoints, displacements "
+                             "fused by the Kalman); --no-motion: the Kalman alone")
     parser.add_argument("--full-every", type=int, default=None,
                         help="frames between full-image network passes per view")
 
@@ -324,9 +345,13 @@ def options_from_args(args: argparse.Namespace) -> RunOptions:
         changes["image_height"] = args.image_height
     if args.input_size is not None:
         changes["input_width"], changes["input_height"] = args.input_size
-    for name in ("flip", "schedule", "full_every"):
+    for name in ("flip", "schedule", "full_every", "network_every"):
         if getattr(args, name) is not None:
             changes[name] = getattr(args, name)
+    if args.motion is False:
+        changes["motion"] = None
+    elif args.motion and base.motion is None:
+        changes["motion"] = MotionParams()
     return RunOptions(backend=args.backend, precision=args.precision, threads=args.threads,
                       workers=args.workers, config=replace(base, **changes))
 

@@ -201,7 +201,9 @@ class PerceptionConfig:
     ``keypoints2d`` — the recording's own OpenPose keypoints with that adapter (fast replays).
 
     views: the views used (empty: all of the source's); every: run on every n-th source frame
-    (the rest are dropped: the network's rate);
+    (the rest are dropped); network_every: of those, the network runs on every n-th
+    (``people`` only: the image-motion stage carries the keypoints between, so skeletons come
+    at the source rate / every while the network runs at a fraction of it);
     input_width/height: network input box [px]; threads: network threads per pose worker
     (the backend, its precision and the workers — at least one per view — are
     `hri.evaluation.perception.RunOptions()` defaults, what `hri bench perception` measures).
@@ -211,7 +213,7 @@ class PerceptionConfig:
     rate a large value lets every measurement's noise into the velocity; the person's real
     acceleration over the reaction time is bounded separately by the safety rule's per-region
     acceleration, so this only has to track the current velocity. kalman_max_age_gaps: a
-    keypoint not updated for this many perception periods is reported invalid (its covariance
+    keypoint not updated for this many network periods is reported invalid (its covariance
     keeps growing meanwhile, so its hitbox grows with it).
 
     schedule: the ``people`` stage's network schedule (`perception.people.PeopleConfig.
@@ -230,7 +232,8 @@ class PerceptionConfig:
 
     detector: DetectorKind = "people"
     views: tuple[str, ...] = ()
-    every: int = 6
+    every: int = 1
+    network_every: int = 6
     input_width: int = 136
     input_height: int = 240
     threads: int = 2
@@ -500,9 +503,9 @@ def _source(t: Mapping[str, Any], base: Path) -> SourceConfig:
 
 def _perception(t: Mapping[str, Any]) -> PerceptionConfig:
     w = "[perception]"
-    _unknown(t, {"detector", "views", "every", "input_width", "input_height", "threads",
-                 "min_views", "kalman_accel_std", "kalman_max_age_gaps", "schedule",
-                 "keypoints"}, w)
+    _unknown(t, {"detector", "views", "every", "network_every", "input_width", "input_height",
+                 "threads", "min_views", "kalman_accel_std", "kalman_max_age_gaps",
+                 "schedule", "keypoints"}, w)
     d = PerceptionConfig()
     size = []
     for key, default in (("input_width", d.input_width), ("input_height", d.input_height)):
@@ -517,7 +520,9 @@ def _perception(t: Mapping[str, Any]) -> PerceptionConfig:
                           f"min_views = {min_views}")
     return PerceptionConfig(
         detector=_choice(t, "detector", w, d.detector, get_args(DetectorKind)), views=views,
-        every=_integer(t, "every", w, d.every, low=1, high=1000), input_width=size[0],
+        every=_integer(t, "every", w, d.every, low=1, high=1000),
+        network_every=_integer(t, "network_every", w, d.network_every, low=1, high=100),
+        input_width=size[0],
         input_height=size[1], threads=_integer(t, "threads", w, d.threads, low=1, high=64),
         min_views=min_views,
         kalman_accel_std=_number(t, "kalman_accel_std", w, d.kalman_accel_std, low=0.0,

@@ -59,6 +59,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "at 10 Hz)")
     parser.add_argument("--keypoints", choices=("movenet", "openpose"), default=None,
                         help="the tracking stage's keypoint source (default: the cell's)")
+    parser.add_argument("--network-every", type=int, default=1,
+                        help="the network on every n-th perceived frame, the image motion "
+                             "carrying the others (default 1; the demo cell runs 6 at 60 Hz)")
     parser.add_argument("--warmup-s", type=float, default=2.0,
                         help="run time before measuring (network and caches warm up)")
     parser.add_argument("--mode", choices=("processes", "threads"), default="processes",
@@ -77,7 +80,8 @@ def bench_config(args: argparse.Namespace) -> Any:
     cfg = CellConfig()
     perc = replace(cfg.perception, detector=args.detector,
                    views=tuple(v for v in args.views.split(",") if v),
-                   every=max(1, round(60.0 / args.rate_hz)), schedule=args.schedule)
+                   every=max(1, round(60.0 / args.rate_hz)), schedule=args.schedule,
+                   network_every=args.network_every)
     if args.threads is not None:
         perc = replace(perc, threads=args.threads)
     if args.keypoints is not None:

@@ -8,7 +8,7 @@ skeletons per second of wall time; the CPU time per frame is also given, since o
 machine wall time mostly measures the other processes. The configuration is the same
 `PeopleConfig` as `hri eval perception` (same flags and defaults), so the accuracy figures of
 that command belong to the speed measured here. Stage costs (network, grouping, tracking,
-triangulation, ...) are medians per frame [ms].
+triangulation, ...) are medians per frame [ms]; the image-motion stage also per view.
 """
 
 from __future__ import annotations
@@ -25,6 +25,7 @@ from hri.core.stats import summarize
 
 TARGET_RATE_HZ = 30.0
 TARGET_P99_MS = 60.0
+TARGET_MOTION_MS_PER_VIEW = 3.0
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -109,6 +110,10 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
         "latency_ms": {"p50": lat["p50"], "p90": lat["p90"], "p99": lat["p99"],
                        "max": lat["max"]},
         "stages_ms": {s: float(np.median(v)) if v else 0.0 for s, v in stages.items()},
+        # the image-motion stage (flow, displacements) per view and frame [ms]
+        "motion_ms_per_view": {"p50": float(np.median(stages["motion"])) / len(views),
+                               "p99": float(np.percentile(stages["motion"], 99)) / len(views),
+                               "target": TARGET_MOTION_MS_PER_VIEW},
         "stages_ms_p99": {s: float(np.percentile(v, 99)) if v else 0.0
                           for s, v in stages.items()},
         "counters": dict(pipe.counters),

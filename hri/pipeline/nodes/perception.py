@@ -173,7 +173,8 @@ def run_options(cfg: PerceptionConfig, frame_gap_s: float | None = None,
     frames perception sees), how long tracks and keypoints outlive a gap. Frames arrive at
     the source's scale already, so they are not resampled again (``image_height`` 0); the cell
     also sets the network schedule and the keypoint source (``openpose`` starts from the
-    previous operating point, `perception.people.PROFILES["openpose"]`).
+    previous operating point, `perception.people.PROFILES["openpose"]`) and how often the
+    network runs (``network_every``; ages are counted in network periods).
 
     Workers: at least one per view (``n_views``). The tracking stage hands a frame's network
     passes (at most one per view) to its estimators in turn; with fewer estimators than passes
@@ -188,12 +189,14 @@ def run_options(cfg: PerceptionConfig, frame_gap_s: float | None = None,
     base = RunOptions()
     people = replace(PROFILES["openpose"] if cfg.keypoints == "openpose" else base.config,
                      image_height=0, input_width=cfg.input_width,
-                     input_height=cfg.input_height, schedule=cfg.schedule)
+                     input_height=cfg.input_height, schedule=cfg.schedule,
+                     network_every=cfg.network_every)
     if frame_gap_s is not None:
-        people = replace(people, lost_s=max(people.lost_s, 3 * frame_gap_s),
+        network_gap_s = frame_gap_s * cfg.network_every
+        people = replace(people, lost_s=max(people.lost_s, 3 * network_gap_s),
                          kalman=replace(people.kalman, accel_std=cfg.kalman_accel_std,
                                         max_age_s=max(0.1, cfg.kalman_max_age_gaps
-                                                      * frame_gap_s)))
+                                                      * network_gap_s)))
     return replace(base, threads=cfg.threads, workers=max(base.workers, n_views), config=people)
 
 
