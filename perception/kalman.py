@@ -63,7 +63,7 @@ class KalmanParams:
     The defaults are the people pipeline's (`perception.people.PeopleConfig.kalman`).
     """
 
-    accel_std: float = 2.0
+    accel_std: float = 4.0
     init_vel_std: float = 1.0
     gate: float = CHI2_3DOF_999
     restart_after: int = 3

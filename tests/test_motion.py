@@ -335,13 +335,14 @@ def test_fit_recovers_gain_noise_and_correlation_of_synthetic_samples() -> None:
 
 
 def test_pipeline_measures_and_fuses_the_subjects_motion() -> None:
-    from perception.builder import RunOptions, make_estimators
+    from perception.builder import RunOptions, make_estimators, make_top_down
     from perception.people import PeoplePipeline
     from perception.recording import open_recording
 
     rec = open_recording(ROOT / "datasets" / "pose2sim_balancing", views=("cam01", "cam04"))
     opts = RunOptions(threads=1, workers=2)
-    with PeoplePipeline(rec.rig, make_estimators(opts), opts.config) as pipe:
+    with PeoplePipeline(rec.rig, make_estimators(opts), opts.config,
+                        top_down=make_top_down(opts)) as pipe:
         results = [pipe.step(f) for f in rec.frames(stop=4)]
         assert pipe.motion is not None
         followed = pipe.motion.counters["followed"]
@@ -352,26 +353,35 @@ def test_pipeline_measures_and_fuses_the_subjects_motion() -> None:
     assert sum(int(d.valid.sum()) for d in subject.values()) >= 8
     assert followed >= 3 * 18
     off = replace(opts.config, motion=None)
-    with PeoplePipeline(rec.rig, make_estimators(opts), off) as plain:
+    with PeoplePipeline(rec.rig, make_estimators(opts), off,
+                        top_down=make_top_down(opts)) as plain:
         res = [plain.step(f) for f in rec.frames(stop=2)]
     assert plain.motion is None and res[1].displacements == {}
 
 
-def test_between_network_frames_the_flow_carries_keypoints_at_camera_rate() -> None:
-    """network_every 3: the network runs on frames 0 and 3 only; frames 1, 2 and 4 are carried
-    by the flow (boxes moved without KCF) and still publish the subject with velocities."""
-    from perception.builder import RunOptions, make_estimators
-    from perception.people import PeoplePipeline
+@pytest.mark.parametrize("profile", ["fast", "openpose"])
+def test_between_network_frames_the_flow_carries_keypoints_at_camera_rate(profile: str) -> None:
+    """network_every 3: the keypoint networks (MoveNet's crops and the finder, or the
+    OpenPose-style network) run on frames 0 and 3 only; frames 1, 2 and 4 are carried by the
+    flow (boxes moved without KCF) and still publish the subject with its displacements."""
+    from perception.builder import RunOptions, make_estimators, make_top_down
+    from perception.people import PROFILES, PeoplePipeline
     from perception.recording import open_recording
 
     rec = open_recording(ROOT / "datasets" / "pose2sim_balancing", views=("cam01", "cam04"))
-    opts = RunOptions(threads=1, workers=2)
-    cfg = replace(opts.config, network_every=3, schedule="all")
-    with PeoplePipeline(rec.rig, make_estimators(opts), cfg) as pipe:
-        results = [pipe.step(f) for f in rec.frames(stop=5)]
-        counters = pipe.counters
-    assert [len(r.network_views) for r in results] == [2, 0, 0, 2, 0]
-    assert counters["kcf_updates"] == 0  # the flow moved every box between network frames
+    cfg = replace(PROFILES[profile], network_every=3, schedule="all")  # type: ignore[index]
+    opts = RunOptions(threads=1, workers=2, config=cfg)
+    passes, results = [], []
+    with PeoplePipeline(rec.rig, make_estimators(opts), cfg, top_down=make_top_down(opts)) \
+            as pipe:
+        for f in rec.frames(stop=5):
+            before = pipe.counters
+            results.append(pipe.step(f))
+            after = pipe.counters
+            passes.append(sum(after.get(c, 0) - before.get(c, 0)
+                              for c in ("network_passes", "crops", "kcf_updates")))
+    assert passes[0] > 0 and passes[3] > 0
+    assert passes[1] == passes[2] == passes[4] == 0  # no network, no KCF update
     for r in results[1:]:
         subj = next(s for s in r.skeletons.skeletons if s.track_id == r.subject_id)
         assert subj.valid.sum() >= 8

@@ -4,9 +4,12 @@
 subject keypoint's displacement in each view with the reference's: the reference keypoint at
 the two frames projected through the same (working-size) camera, in undistorted pixels.
 `fit_noise` turns the pairs into the `FlowNoise` the Kalman fuses with: per keypoint the gain
-(least squares of measured on reference displacement) and per keypoint and speed regime the
-per-axis noise std of what is left, both refitted without the samples the Kalman's gate would
-drop. Keypoints the reference lacks (eyes, ears) take the nose's figures.
+(total least squares of measured on reference displacement, refitted without the samples
+beyond the 99.9 % gate of what is left) and per keypoint and speed regime the per-axis RMS of
+what is left over every sample — the errors' tails are heavy (|residual| p99 2.5× a Gaussian's
+of the same median) and the filter's gate, on the innovation's larger covariance, lets most of
+them in — plus their lag-1 correlation. Keypoints the reference lacks (eyes, ears) take the
+nose's figures.
 """
 
 from __future__ import annotations
@@ -22,7 +25,7 @@ from numpy.typing import NDArray
 from hri.core.errors import InputDataError
 from hri.core.messages import KEYPOINT_NAMES, N_KEYPOINTS
 from hri.evaluation.perception import REFERENCE_FRAME_OFFSET
-from perception.builder import RunOptions, make_estimators
+from perception.builder import RunOptions, make_estimators, make_top_down
 from perception.motion import FlowNoise, MotionParams
 from perception.people import PeoplePipeline
 from perception.recording import TRC_TO_COCO18, open_recording
@@ -67,7 +70,8 @@ def collect(recording: Path, views: Sequence[str] | None, options: RunOptions,
     meas: list[FloatArray] = []
     refd: list[FloatArray] = []
     period = 1.0 / rec.info.fps
-    with PeoplePipeline(rec.rig, make_estimators(options), options.config) as pipe:
+    with PeoplePipeline(rec.rig, make_estimators(options), options.config,
+                        top_down=make_top_down(options)) as pipe:
         cams = {c.name: c for c in pipe.cameras}
         height = pipe.cameras[0].image_size[1]
         for frame in rec.frames(start=start, stop=stop):
@@ -146,7 +150,7 @@ def fit_noise(samples: FlowSamples, speed_edges_px: Sequence[float] = (1.0, 3.0)
     n_reg = len(edges) + 1
     pooled_gain, pooled_keep = _gated_fit(du, ref)
     pooled_r = du - pooled_gain * ref
-    pooled_sigma = [_rms(pooled_r[pooled_keep & (regime == j)]) for j in range(n_reg)]
+    pooled_sigma = [_rms(pooled_r[regime == j]) for j in range(n_reg)]
     if not all(np.isfinite(pooled_sigma)):
         raise InputDataError(f"flow noise: a speed regime of {list(edges)} px has no samples; "
                              "accepted: edges that every regime's samples reach")
@@ -160,11 +164,11 @@ def fit_noise(samples: FlowSamples, speed_edges_px: Sequence[float] = (1.0, 3.0)
         m = k == i
         asked = int((offered & (samples.keypoint == i)).sum())
         if int(m.sum()) >= min_samples:
-            g, keep = _gated_fit(du[m], ref[m])
+            g, _ = _gated_fit(du[m], ref[m])
             gain[i] = g
             r = du[m] - g * ref[m]
             for j in range(n_reg):
-                cell = keep & (regime[m] == j)
+                cell = regime[m] == j
                 if int(cell.sum()) >= min_samples:
                     sigma[i, j] = _rms(r[cell])
         per[name] = {"offered": asked, "measured": int(m.sum()),
