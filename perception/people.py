@@ -466,18 +466,23 @@ class PeoplePipeline:
         self._frames += 1
         self._last_stamp_s = frame.stamp_s
         flows: dict[str, dict[int, KeypointFlow]] = {}
-        if self.motion is not None:
+
+        def follow() -> None:  # the flow of the box tracks' keypoints since the last frame
+            if self.motion is None:
+                return
             t_m = self._clock()
-            flows = self.motion.step(images, frame.stamp_s, {
+            flows.update(self.motion.step(images, frame.stamp_s, {
                 n: {t.track_id: np.where((t.confidence > 0)[:, None], t.keypoints_px, np.nan)
-                    for t in tr.tracks} for n, tr in self.trackers.items()})
-            stages["motion"] = 1e3 * (self._clock() - t_m)
+                    for t in tr.tracks} for n, tr in self.trackers.items()}))
+            stages["motion"] += 1e3 * (self._clock() - t_m)
+
         # between network frames (network_every) no keypoint network runs on a tracked view
         network_frame = k % cfg.network_every == 0
-        if cfg.keypoints == "movenet":
+        if cfg.keypoints == "movenet":  # the flow runs while the workers run the crops
             observations, network_views = self._top_down_observations(
-                images, k, stages, flows, network_frame)
+                images, k, stages, flows, network_frame, follow)
         else:
+            follow()
             observations, network_views = self._bottom_up_observations(
                 images, k, stages, flows, network_frame)
         observed_ids = [[t.track_id for t in self.trackers[v].tracks] for v in self.views]
@@ -573,7 +578,7 @@ class PeoplePipeline:
     def _top_down_observations(self, images: Mapping[str, NDArray[np.uint8]], k: int,
                                stages: dict[str, float],
                                flows: Mapping[str, Mapping[int, KeypointFlow]],
-                               network_frame: bool
+                               network_frame: bool, follow: Callable[[], None]
                                ) -> tuple[list[list[Observation]], list[str]]:
         """Each view's observations from top-down crops of the associated people.
 
@@ -584,7 +589,8 @@ class PeoplePipeline:
         crop that fails (the network raises, the box left the image, too few keypoints) is
         counted and skipped: its track rides on KCF. Between network frames neither runs on a
         tracked view: the flow carries the tracks it followed well, KCF the others; on every
-        frame the keypoints the flow followed replace KCF's box shift.
+        frame the keypoints the flow followed replace KCF's box shift. follow: fills flows
+        (run by this thread while the workers run).
         """
         pose_jobs = [(name, None) for v, name in enumerate(self.views)
                      if not self.trackers[name].tracks
@@ -597,6 +603,7 @@ class PeoplePipeline:
         flow_moved: dict[str, set[int]] = {v: set() for v in self.views}
 
         def carry_others() -> None:
+            follow()
             for name in self.views:
                 if name in finder_views:
                     continue

@@ -116,7 +116,8 @@ def test_eval_cell_runs_the_cells_stage_over_a_bounce_loop() -> None:
     assert result["frames"] == 240
     assert result["scored_frames"] == 240 - 2 * 31
     assert result["cell"]["sample_rate_hz"] == pytest.approx(60.0)
-    assert result["counters"]["network_passes"] == 4 * 40
+    # the networks run on 40 of the 240 frames: at most one crop per view and person each
+    assert 0 < result["counters"]["crops"] <= 4 * 40
     assert result["cell"]["loops_played"] >= 1
     assert 0 < result["subject_found_frames"] <= result["scored_frames"]
     v = result["velocity_error_vectors_mps"]

@@ -197,6 +197,11 @@ def run_options(cfg: PerceptionConfig, frame_gap_s: float | None = None,
                          kalman=replace(people.kalman, accel_std=cfg.kalman_accel_std,
                                         max_age_s=max(0.1, cfg.kalman_max_age_gaps
                                                       * network_gap_s)))
+    if cfg.network_every > 1:
+        # between network frames the flow alone carries a keypoint; one the next network pass
+        # contradicts restarts from it at once rather than after three passes (the demo
+        # cell's wrists: p95 273 / 481 mm after three, 76 / 167 mm at once)
+        people = replace(people, kalman=replace(people.kalman, restart_after=1))
     return replace(base, threads=cfg.threads, workers=max(base.workers, n_views), config=people)
 
 
