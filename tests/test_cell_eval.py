@@ -60,9 +60,9 @@ def test_the_demo_cell_profile_was_measured_for_the_demo_cells_perception() -> N
     # tools/perception_profile.py --eval ... --e2e results/profile-sources/bench-e2e-loaded.json
     #     --uncertainty per-frame-floor --out control/safety/profiles/demo-cell.json
     assert profile_mismatch(cfg) is None
-    # skeletons at the camera's rate, the network on every 6th frame
-    assert load_profile(cfg.safety.profile).source_rate_hz == pytest.approx(60.0)
-    assert cfg.perception.every == 1 and cfg.perception.network_every == 6
+    # the network's rate: every 6th frame (the flow needs camera-rate frames: not used)
+    assert load_profile(cfg.safety.profile).source_rate_hz == pytest.approx(60.0 / 6)
+    assert cfg.perception.every == 6 and cfg.perception.network_every == 1
 
 
 def test_a_profile_measured_for_other_perception_settings_is_reported() -> None:
@@ -109,14 +109,14 @@ def test_eval_cell_refuses_a_cell_without_a_recording(tmp_path: Path) -> None:
 
 @pytest.mark.slow
 def test_eval_cell_runs_the_cells_stage_over_a_bounce_loop() -> None:
-    # 240 ticks of the 100-frame recording at every = 1 (the network on every 6th): 240
-    # frames; the loop reverses at ticks 100 and 199, and frames up to 0.5 s after each
-    # (ticks 100..130 and 199..229: 31 frames each) are not scored.
+    # 240 ticks of the 100-frame recording at every = 6: 40 frames; the loop reverses at
+    # ticks 100 and 199, and frames up to 0.5 s after each (ticks 102..126 and 204..228:
+    # 5 frames each) are not scored.
     result = evaluate_cell(CELL, ticks=240, settle_s=0.5)
-    assert result["frames"] == 240
-    assert result["scored_frames"] == 240 - 2 * 31
-    assert result["cell"]["sample_rate_hz"] == pytest.approx(60.0)
-    # the networks run on 40 of the 240 frames: at most one crop per view and person each
+    assert result["frames"] == 40
+    assert result["scored_frames"] == 30
+    assert result["cell"]["sample_rate_hz"] == pytest.approx(10.0)
+    # at most one crop per view and person on each of the 40 frames
     assert 0 < result["counters"]["crops"] <= 4 * 40
     assert result["cell"]["loops_played"] >= 1
     assert 0 < result["subject_found_frames"] <= result["scored_frames"]

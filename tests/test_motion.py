@@ -408,3 +408,20 @@ def test_tracks_the_flow_moved_are_left_to_it_by_kcf() -> None:
     assert tr.predict(_bgr(_shift(_texture(rng), 2.0, -1.0)), moved={t.track_id}) == 0
     few = KeypointFlow(kp, kp, np.arange(18) < 2, np.zeros((18, 2)), 0.0, 0.1)
     assert carry_tracks(tr.tracks, {t.track_id: few}) == set()
+
+
+def test_a_decimated_cell_runs_without_the_flow_and_refuses_carried_frames() -> None:
+    """The flow follows keypoints between camera-rate frames only: a cell whose processed
+    frames are farther apart (the demo cell's 100 ms) runs without it, and asking it to carry
+    keypoints between network passes there is a clear configuration error."""
+    from hri.core.errors import ConfigError
+    from hri.pipeline.config import PerceptionConfig
+    from hri.pipeline.nodes.perception import MAX_FLOW_GAP_S, run_options
+
+    assert run_options(PerceptionConfig(), frame_gap_s=1 / 60).config.motion is not None
+    assert run_options(PerceptionConfig(), frame_gap_s=0.1).config.motion is None
+    assert run_options(PerceptionConfig(), frame_gap_s=MAX_FLOW_GAP_S).config.motion is not None
+    with pytest.raises(ConfigError, match=r"network_every = 6 needs the image-motion stage"):
+        run_options(PerceptionConfig(every=6, network_every=6), frame_gap_s=0.1)
+    carried = run_options(PerceptionConfig(every=1, network_every=6), frame_gap_s=1 / 60)
+    assert carried.config.motion is not None and carried.config.network_every == 6

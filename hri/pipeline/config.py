@@ -203,7 +203,8 @@ class PerceptionConfig:
     views: the views used (empty: all of the source's); every: run on every n-th source frame
     (the rest are dropped); network_every: of those, the network runs on every n-th
     (``people`` only: the image-motion stage carries the keypoints between, so skeletons come
-    at the source rate / every while the network runs at a fraction of it);
+    at the source rate / every while the network runs at a fraction of it; the motion stage
+    runs only on frames at most 40 ms apart, so a decimated cell keeps network_every = 1);
     input_width/height: network input box [px]; threads: network threads per pose worker
     (the backend, its precision and the workers — at least one per view — are
     `hri.evaluation.perception.RunOptions()` defaults, what `hri bench perception` measures).
@@ -232,8 +233,8 @@ class PerceptionConfig:
 
     detector: DetectorKind = "people"
     views: tuple[str, ...] = ()
-    every: int = 1
-    network_every: int = 6
+    every: int = 6
+    network_every: int = 1
     input_width: int = 136
     input_height: int = 240
     threads: int = 2

@@ -165,6 +165,12 @@ def warm_up(estimators: Sequence[PoseEstimator], cfg: PerceptionConfig) -> None:
         est.estimate(blank)
 
 
+# The image-motion stage follows keypoints between consecutive camera frames; over a decimated
+# gap (the 10 Hz demo cell: 100 ms) a limb moves beyond the flow's window: the demo cell's left
+# wrist p95 went from 87 to 238 mm with its displacements fused, so such a cell runs without it.
+MAX_FLOW_GAP_S = 0.04
+
+
 def run_options(cfg: PerceptionConfig, frame_gap_s: float | None = None,
                 n_views: int = 0) -> RunOptions:
     """Return the perception stage's build options for a cell (on `RunOptions()` defaults).
@@ -199,6 +205,14 @@ def run_options(cfg: PerceptionConfig, frame_gap_s: float | None = None,
                          kalman=replace(people.kalman, accel_std=cfg.kalman_accel_std,
                                         max_age_s=max(0.1, cfg.kalman_max_age_gaps
                                                       * network_gap_s)))
+    if frame_gap_s is not None and frame_gap_s > MAX_FLOW_GAP_S:
+        if cfg.network_every > 1:
+            raise ConfigError(
+                f"[perception].network_every = {cfg.network_every} needs the image-motion stage "
+                f"to carry keypoints between network passes, which runs only on frames at most "
+                f"{MAX_FLOW_GAP_S * 1e3:.0f} ms apart; these are {frame_gap_s * 1e3:.0f} ms apart "
+                "([perception].every / the source's fps): lower every or set network_every = 1")
+        people = replace(people, motion=None)
     if cfg.network_every > 1:
         # between network frames the flow alone carries a keypoint; one the next network pass
         # contradicts restarts from it at once rather than after three passes (the demo
