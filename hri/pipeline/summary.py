@@ -88,9 +88,8 @@ class Summary:
             f"p99 {wall.get('p99', math.nan):.1f} ms (processing + zenoh)",
             f"min separation        {self.min_separation_m:.3f} m" if judged else
             "min separation        not measured (no reference skeleton)",
-            f"violations            {self.violations}"
-            + (f"  (separation oracle: {sum(oracle.values())})" if isinstance(oracle, dict)
-               else "") if judged else
+            f"violations            {self.violations} by contact{_oracle_text(oracle)}"
+            if judged else
             "violations            not judged: the recording has no reference skeleton, so "
             "there is no ground truth",
             *([f"people                {PeopleTally.text(self.people)}"] if self.people
@@ -144,3 +143,11 @@ def stage_stats_ms(samples_s: list[float]) -> dict[str, float]:
     """Median and p99 [ms] of a stage's wall-clock durations."""
     s = summarize(np.asarray(samples_s) * 1e3)
     return {"p50": s["p50"], "p99": s["p99"], "n": s["n"]}
+
+
+def _oracle_text(oracle: object) -> str:
+    """Return the per-region oracle's episodes by kind (separation, contact-speed, ...)."""
+    if not isinstance(oracle, dict):
+        return ""
+    kinds = ", ".join(f"{k} {n}" for k, n in sorted(oracle.items()))
+    return f", {sum(oracle.values())} by the per-region oracle" + (f" ({kinds})" if kinds else "")
