@@ -32,6 +32,7 @@ from hri.core.messages import (
     SpeedCommand,
 )
 from hri.pipeline.config import ControllerConfig, Ros2Config, SafetyConfig
+from hri.pipeline.nodes.arm_watchdog import ArmWatchdog
 from hri.pipeline.nodes.controller import ControllerNode, task_path
 from hri.pipeline.nodes.ros2 import Ros2BridgeNode
 from hri.pipeline.nodes.safety import safety_params
@@ -148,8 +149,8 @@ def rig(cfg: Ros2Config, cell_name: str) -> Iterator[Rig]:
             with RosParticipant(ros_cfg.transport(), domain_id=cfg.domain_id,
                                 namespace=cfg.namespace, node_name=cfg.node_name,
                                 wall_ns=lambda: WALL_NS) as ros:
-                bridge = Ros2BridgeNode(ros_cfg, 7, 0.05, cell.nodes["ros2"], ros,
-                                        play_now=lambda: now[0], wall_ns=lambda: WALL_NS)
+                bridge = Ros2BridgeNode(ros_cfg, 7, ArmWatchdog(0.05, 0.5), cell.nodes["ros2"],
+                                        ros, play_now=lambda: now[0], wall_ns=lambda: WALL_NS)
                 yield Rig(ros_side, cell, bridge, ros, now)
     finally:
         ros_side.close()  # type: ignore[no-untyped-call]

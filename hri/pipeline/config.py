@@ -59,6 +59,9 @@ MAX_PERIOD_S = 0.05
 """[controller].period_s: one decision holds for a whole period."""
 MAX_COMMAND_TIMEOUT_S = 0.1
 """[controller].command_timeout_s: the arm keeps its last command this long on its own."""
+MAX_COMMAND_AGE_S = 1.5
+"""[controller].max_command_age_s: the arm takes commands built on perception up to this old
+(the perception age limit plus every hop; more lets a replayed command move the arm)."""
 MIN_BRAKE_FRACTION = 0.5
 """[controller].brake_fraction: the arm brakes at this fraction of its deceleration limits
 (the controller's per-link stopping decelerations follow from it); a weak brake would keep
@@ -354,13 +357,18 @@ class ControllerConfig:
     The simulator plays each period as sub-periods of 2h that follow the controller's model
     exactly, so T must be a whole multiple of 2h.
 
-    command_timeout_s: the arm brakes on its own when no command came for this long [s].
+    command_timeout_s: the arm brakes on its own when no command came for this long [s];
+    max_command_age_s: it brakes on a command built on perception older than this [s] (camera
+    stamp to now: a delayed or replayed command; `hri.pipeline.nodes.arm_watchdog`). It must
+    exceed ``[safety].max_perception_age_s``, past which the controller brakes anyway (not
+    given: 0.5 s, or that age + 0.2 s when it is larger).
     """
 
     period_s: float = 0.01
     physics_step_s: float = 0.001
     brake_fraction: float = 1.0
     command_timeout_s: float = 0.05
+    max_command_age_s: float = 0.5
 
 
 @dataclass(frozen=True)
@@ -678,12 +686,15 @@ def _controller(t: Mapping[str, Any]) -> ControllerConfig:
     timeout = _number(t, "command_timeout_s", w, d.command_timeout_s, low=period,
                       high=MAX_COMMAND_TIMEOUT_S,
                       why="the arm's watchdog: it brakes when commands stop")
+    age = _number(t, "max_command_age_s", w, d.max_command_age_s, low=period,
+                  high=MAX_COMMAND_AGE_S,
+                  why="the arm refuses commands built on perception older than this")
     return ControllerConfig(period_s=period, physics_step_s=step,
                             brake_fraction=_number(t, "brake_fraction", w, d.brake_fraction,
                                                    low=MIN_BRAKE_FRACTION, high=1.0,
                                                    why="the arm must brake as hard as the "
                                                    "speed rule counts on"),
-                            command_timeout_s=timeout)
+                            command_timeout_s=timeout, max_command_age_s=age)
 
 
 def _robot(t: Mapping[str, Any]) -> RobotConfig:
@@ -882,6 +893,16 @@ def from_mapping(raw: Mapping[str, Any], *, base_dir: Path = Path("."),
         supervisor=_supervisor(_table(raw, "supervisor")), clock=_clock(_table(raw, "clock")),
         ros2=_ros2(_table(raw, "ros2"), dof))
     check_roles(cfg)
+    needed = cfg.safety.max_perception_age_s + 2 * cfg.controller.period_s
+    if "max_command_age_s" not in _table(raw, "controller"):  # follows the perception age
+        cfg = replace(cfg, controller=replace(cfg.controller, max_command_age_s=max(
+            cfg.controller.max_command_age_s, cfg.safety.max_perception_age_s + 0.2)))
+    elif cfg.controller.max_command_age_s < needed:
+        raise ConfigError(
+            f"[controller].max_command_age_s = {cfg.controller.max_command_age_s} s refuses the "
+            f"controller's own commands: they may be built on perception up to "
+            f"[safety].max_perception_age_s = {cfg.safety.max_perception_age_s} s old plus "
+            f"two periods; accepted: >= {needed:.3f} s")
     if cfg.ros2.arm_state:  # the bridge is the arm: every node accepts its arm state only
         cfg = replace(cfg, transport=replace(cfg.transport, arm_state_sender=NodeRole.ROS2))
     return cfg

@@ -34,6 +34,7 @@ from hri.pipeline.cellclock import ClockCheck, join_cell_clock
 from hri.pipeline.config import NODE_NAMES, CellConfig
 from hri.pipeline.depth import make_depth_stage, make_occupancy, pose_rig
 from hri.pipeline.memory import HeapTrimmer, limit_arenas
+from hri.pipeline.nodes.arm_watchdog import ArmWatchdog
 from hri.pipeline.nodes.controller import ControllerNode, task_path
 from hri.pipeline.nodes.perception import PerceptionNode, make_detector
 from hri.pipeline.nodes.safety import SafetyNode, safety_params
@@ -440,7 +441,7 @@ def _run_ros2(cfg: CellConfig, scene: Scene, node: Node, clock: PlayClock,
     check_roles(cfg, (*cfg.supervisor.nodes, "ros2"))
     with RosParticipant(r.transport(), domain_id=r.domain_id, namespace=r.namespace,
                         node_name=r.node_name) as ros:
-        bridge = Ros2BridgeNode(r, scene.robot.dof, cfg.controller.command_timeout_s, node,
+        bridge = Ros2BridgeNode(r, scene.robot.dof, ArmWatchdog.of(cfg.controller), node,
                                 ros, play_now=clock.now)
         if on_built is not None:
             on_built(BuiltNode("ros2", bridge, clock))

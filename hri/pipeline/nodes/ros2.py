@@ -25,6 +25,7 @@ from typing import Any
 
 from hri.core.messages import ArmState, HitboxSet, SkeletonSet, SpeedCommand
 from hri.pipeline.config import Ros2Config
+from hri.pipeline.nodes.arm_watchdog import ArmWatchdog
 from hri.ros2.convert import (
     JointMap,
     JointStateError,
@@ -75,17 +76,18 @@ class BridgeCounters:
 class Ros2BridgeNode:
     """The bridge; ``step(now_s)`` publishes one period (see module docstring).
 
-    dof: the robot's joints (links); command_timeout_s: a command older than this [s] counts
-    as none; play_now: the cell's play clock [s] (stamps the arm states it publishes);
-    wall_ns: the ROS clock [ns since the UNIX epoch].
+    dof: the robot's joints (links); watchdog: the arm's command limits (a command that came
+    too long ago, or was built on too old perception, counts as none); play_now: the cell's
+    play clock [s] (stamps the arm states it publishes); wall_ns: the ROS clock [ns since
+    the UNIX epoch].
     """
 
-    def __init__(self, cfg: Ros2Config, dof: int, command_timeout_s: float, node: Node | None,
+    def __init__(self, cfg: Ros2Config, dof: int, watchdog: ArmWatchdog, node: Node | None,
                  ros: RosParticipant, *, play_now: Callable[[], float],
                  wall_ns: Callable[[], int] = time.time_ns) -> None:
         self.cfg = cfg
         self.dof = dof
-        self.command_timeout_s = command_timeout_s
+        self.watchdog = watchdog
         self.ros = ros
         self._play_now = play_now
         self._wall_ns = wall_ns
@@ -176,7 +178,8 @@ class Ros2BridgeNode:
             hitboxes, self._hitboxes = self._hitboxes, None
             skeletons, self._skeletons = self._skeletons, None
         c.periods += 1
-        fresh_cmd = cmd if now_s - cmd_at <= self.command_timeout_s else None
+        refused = self.watchdog.check(cmd, cmd_at, now_s)
+        fresh_cmd = cmd if refused == "none" else None
         if fresh_cmd is None:
             c.stale_command_periods += 1
         if self.cfg.arm_state:

@@ -39,6 +39,7 @@ from control.sim.oracle import ARM_MOTION, Oracle, arm_link_speeds
 from control.tasks.cycle import WaypointCycle
 from hri.core.messages import ArmState, SpeedCommand
 from hri.pipeline.config import ControllerConfig
+from hri.pipeline.nodes.arm_watchdog import ArmWatchdog
 from hri.pipeline.nodes.lockstep import pull
 from hri.transport.keys import Topic
 from hri.transport.session import Node, TypedPublisher, TypedSubscriber
@@ -59,6 +60,8 @@ class ArmStats:
     stopped_s: float = 0.0
     braked_cycles: int = 0
     watchdog_brakes: int = 0
+    stale_commands: int = 0
+    """Periods a command was refused as built on too old perception (delayed, replayed)."""
     violations: int = 0
     contact_cycles: int = 0
     min_separation_m: float = math.inf
@@ -105,6 +108,7 @@ class SimulationNode:
         self.last_truth: HitboxArrays | None = None
         self._cmd: SpeedCommand | None = None
         self._cmd_at = -math.inf
+        self._watchdog = ArmWatchdog.of(cfg)
         self._sub: TypedSubscriber[SpeedCommand] | None = None
         self._pub: TypedPublisher[ArmState] | None = None
         if node is not None:
@@ -148,7 +152,9 @@ class SimulationNode:
         cmd = self._cmd
         q, qd = self.sim.q, self.sim.qd
         st = self.stats
-        timed_out = cmd is None or now_s - self._cmd_at > self.cfg.command_timeout_s
+        refused = self._watchdog.check(cmd, self._cmd_at, now_s)
+        timed_out = refused != "none"
+        st.stale_commands += refused == "stale_perception"
         s = 0.0 if (timed_out or cmd is None or cmd.brake or self.force_brake) else \
             float(cmd.time_scale)
         if (self.on_apply is not None and cmd is not None and not timed_out
