@@ -25,7 +25,7 @@ import math
 import threading
 import time
 from collections import deque
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from types import TracebackType
 from typing import Any, Literal
@@ -37,8 +37,8 @@ from hri.transport.auth import Sender, session_id
 from hri.transport.keys import Topic, key_expr, node_of_key
 from hri.transport.session import Node, TypedPublisher, TypedSubscriber, undeclare
 
-__all__ = ["HEARTBEAT_PERIOD_S", "HEARTBEAT_TIMEOUT_S", "AliveToken", "HealthEvent",
-           "HealthWatcher"]
+__all__ = ["HEARTBEAT_PERIOD_S", "HEARTBEAT_TIMEOUT_S", "REVIVE_SEQ", "AliveToken",
+           "HealthEvent", "HealthLedger", "HealthWatcher", "Stream"]
 
 HEARTBEAT_PERIOD_S = 0.05
 """A node signs a heartbeat this often [s]."""
@@ -108,15 +108,75 @@ class AliveToken:
         self.close()
 
 
+Stream = tuple[bytes, int]
+"""One heartbeat stream: (the signing zenoh session, the publisher's source id); one per
+``AliveToken``, so a restarted node (new session or new token) is a new stream."""
+
+
 @dataclass
 class _Peer:
     alive: bool = False
     last_s: float = -math.inf
-    session: bytes = b""
-    source: int = 0
+    stream: Stream = (b"", 0)
     seq: int = -1
-    dead: tuple[bytes, int, int] | None = None
-    """(session, source, seq) of the heartbeat stream that was alive when the node went."""
+    dead: tuple[Stream, int] | None = None
+    """(stream, seq) of the heartbeat stream that was alive when the node went."""
+
+
+class HealthLedger:
+    """The watcher's state machine: evidence in, `HealthEvent` out; no zenoh, no clock.
+
+    Each method takes the evidence and the watcher's time ``now_s`` [s] and returns the
+    events it caused; `HealthWatcher` feeds it under its lock.
+    """
+
+    def __init__(self) -> None:
+        self._peers: dict[str, _Peer] = {}
+
+    def _go(self, name: str, cause: Cause, now_s: float) -> HealthEvent | None:
+        peer = self._peers.get(name)
+        if peer is None or not peer.alive:
+            return None
+        peer.alive = False
+        peer.dead = (peer.stream, peer.seq)
+        return HealthEvent(node=name, alive=False, t_s=now_s, cause=cause)
+
+    def heartbeat(self, msg: Heartbeat, stream: Stream, now_s: float) -> HealthEvent | None:
+        """Take a signed heartbeat of ``msg.node`` from ``stream``."""
+        peer = self._peers.setdefault(msg.node, _Peer())
+        if msg.state == NodeState.STOPPING:
+            if stream == peer.stream:  # not an older instance's farewell
+                peer.seq = msg.seq
+                return self._go(msg.node, "stopping", now_s)
+            return None
+        dead = peer.dead
+        if (peer.alive or dead is None or dead[0] != stream
+                or msg.seq >= dead[1] + REVIVE_SEQ):
+            peer.last_s = now_s
+            peer.stream, peer.seq = stream, msg.seq
+            if not peer.alive:
+                peer.alive = True
+                peer.dead = None
+                return HealthEvent(node=msg.node, alive=True, t_s=now_s, cause="heartbeat")
+        return None
+
+    def token_gone(self, name: str, now_s: float) -> HealthEvent | None:
+        """Take the withdrawal of the liveliness token of ``name``."""
+        return self._go(name, "token_gone", now_s)
+
+    def link_closed(self, session: bytes, now_s: float) -> list[HealthEvent]:
+        """Take the closing of the zenoh link to ``session``."""
+        names = [n for n, p in self._peers.items() if p.alive and p.stream[0] == session]
+        return [e for n in names if (e := self._go(n, "link_closed", now_s)) is not None]
+
+    def expire(self, now_s: float, timeout_s: float) -> list[HealthEvent]:
+        """Mark the nodes with no heartbeat for more than ``timeout_s`` [s] gone."""
+        names = [n for n, p in self._peers.items() if p.alive and now_s - p.last_s > timeout_s]
+        return [e for n in names if (e := self._go(n, "timeout", now_s)) is not None]
+
+    def alive(self) -> frozenset[str]:
+        """Names of the nodes alive now."""
+        return frozenset(n for n, p in self._peers.items() if p.alive)
 
 
 class HealthWatcher:
@@ -132,7 +192,7 @@ class HealthWatcher:
         self._on_change = on_change
         self._timeout_s = timeout_s
         self._cond = threading.Condition()
-        self._peers: dict[str, _Peer] = {}
+        self._ledger = HealthLedger()
         self._events: deque[HealthEvent] = deque(maxlen=max_events)
         self._own = node.session_id
         self._peer_mode = node.config.mode == "peer"
@@ -154,79 +214,52 @@ class HealthWatcher:
             self._expiry.start()
 
     # -- evidence ------------------------------------------------------------------------------
-    def _emit(self, name: str, alive: bool, cause: Cause) -> HealthEvent:
-        event = HealthEvent(node=name, alive=alive, t_s=self._clock(), cause=cause)
-        self._events.append(event)
-        self._cond.notify_all()
-        return event
+    def _record(self, events: Sequence[HealthEvent | None]) -> list[HealthEvent]:
+        """Queue the events the ledger returned (lock held); those to pass to ``on_change``."""
+        out = [e for e in events if e is not None]
+        if out:
+            self._events.extend(out)
+            self._cond.notify_all()
+        return out
 
-    def _go(self, name: str, cause: Cause) -> HealthEvent | None:
-        """Mark ``name`` gone (lock held); the event when it was alive."""
-        peer = self._peers.get(name)
-        if peer is None or not peer.alive:
-            return None
-        peer.alive = False
-        peer.dead = (peer.session, peer.source, peer.seq)
-        return self._emit(name, False, cause)
-
-    def _notify(self, events: list[HealthEvent | None]) -> None:
+    def _notify(self, events: list[HealthEvent]) -> None:
         if self._on_change is not None:
             for e in events:
-                if e is not None:
-                    self._on_change(e)
+                self._on_change(e)
 
     def _on_heartbeat(self, msg: Heartbeat, sender: Sender) -> None:
-        event: HealthEvent | None = None
         with self._cond:
             if self._peer_mode and sender.session not in self._linked \
                     and sender.session != self._own:
                 self.ignored += 1
                 return
-            peer = self._peers.setdefault(msg.node, _Peer())
-            stream = (sender.session, sender.source)
-            if msg.state == NodeState.STOPPING:
-                if stream == (peer.session, peer.source):  # not an older instance's farewell
-                    peer.seq = msg.seq
-                    event = self._go(msg.node, "stopping")
-            else:
-                dead = peer.dead
-                if (peer.alive or dead is None or dead[:2] != stream
-                        or msg.seq >= dead[2] + REVIVE_SEQ):
-                    peer.last_s = self._clock()
-                    peer.session, peer.source, peer.seq = sender.session, sender.source, msg.seq
-                    if not peer.alive:
-                        peer.alive = True
-                        peer.dead = None
-                        event = self._emit(msg.node, True, "heartbeat")
-        self._notify([event])
+            events = self._record([self._ledger.heartbeat(
+                msg, (sender.session, sender.source), self._clock())])
+        self._notify(events)
 
     def _on_token(self, sample: zenoh.Sample) -> None:
         if sample.kind != zenoh.SampleKind.DELETE:
             return  # a token is no evidence of life: anyone may declare one
         with self._cond:
-            event = self._go(node_of_key(str(sample.key_expr)), "token_gone")
-        self._notify([event])
+            events = self._record([self._ledger.token_gone(
+                node_of_key(str(sample.key_expr)), self._clock())])
+        self._notify(events)
 
     def _on_transport(self, event: Any) -> None:
         zid = session_id(event.transport.zid)
-        events: list[HealthEvent | None] = []
         with self._cond:
             if event.kind == zenoh.SampleKind.PUT:
                 self._linked.add(zid)
                 return
             self._linked.discard(zid)
-            for name, peer in self._peers.items():
-                if peer.alive and peer.session == zid:
-                    events.append(self._go(name, "link_closed"))
+            events = self._record(self._ledger.link_closed(zid, self._clock()))
         self._notify(events)
 
-    def _expire(self) -> list[HealthEvent | None]:
+    def _expire(self) -> list[HealthEvent]:
         """Mark nodes whose heartbeats stopped as gone (lock held)."""
         if self._timeout_s is None:
             return []
-        now = self._clock()
-        return [self._go(name, "timeout") for name, p in self._peers.items()
-                if p.alive and now - p.last_s > self._timeout_s]
+        return self._record(self._ledger.expire(self._clock(), self._timeout_s))
 
     def _expire_loop(self) -> None:
         assert self._timeout_s is not None
@@ -240,7 +273,7 @@ class HealthWatcher:
         """Names of the nodes alive now."""
         with self._cond:
             events = self._expire()
-            names = frozenset(n for n, p in self._peers.items() if p.alive)
+            names = self._ledger.alive()
         self._notify(events)
         return names
 
