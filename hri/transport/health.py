@@ -12,10 +12,15 @@ therefore counts a node alive only from its signed heartbeats, and counts it gon
 - it says ``STOPPING``, or
 - no heartbeat came for ``timeout_s`` (a hung node; None: never, for lock-step replay).
 
-A signed heartbeat revives a node only from another publisher instance, or ``REVIVE_SEQ``
-numbers after the last one seen before it went (frames in flight when a link closed do not
-bring a dead node back). In peer mode a heartbeat counts only when it came from a session
-linked to ours: a signed frame replayed by another process is not life.
+A signed heartbeat from another publisher instance (a restarted node) revives a node at once.
+The stream it went with revives it only ``REVIVE_SEQ`` numbers past the last heartbeat seen
+before it went, once it has kept beating for ``REVIVE_HOLD_S``, while its token is declared;
+a stream that said ``STOPPING`` never counts again. So the heartbeats a closing node queued
+before its ``STOPPING`` never bring it back, whether the token's DELETE overtakes them or a
+stalled link flushes them in one burst. In peer mode a heartbeat counts only when it came from
+a session linked to ours: a signed frame replayed by another process is not life.
+`HealthLedger` is these rules alone (evidence and time in, events out); `HealthWatcher` feeds
+it from zenoh.
 """
 
 from __future__ import annotations
@@ -26,7 +31,7 @@ import threading
 import time
 from collections import deque
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from types import TracebackType
 from typing import Any, Literal
 
@@ -48,6 +53,14 @@ once by its link). Twenty periods, so a heavily loaded machine does not brake th
 late heartbeat thread; a hung perception or safety node is braked for sooner by its stale
 hitboxes (``[safety].max_perception_age_s``)."""
 REVIVE_SEQ = 3
+"""The stream a node went with counts again only this many numbers past its last heartbeat
+seen before (frames in flight when a link closed are not life)."""
+REVIVE_HOLD_S = HEARTBEAT_TIMEOUT_S
+"""... and only once it has kept beating this long [s] (no longer gap) without ``STOPPING``:
+a closing node's queue, flushed late, ends in its ``STOPPING`` within one burst. As long as
+the silence that times a node out, for the same reason (a loaded machine runs late)."""
+_RETIRED = 16
+"""Streams remembered per node as finished (``STOPPING``) or superseded (a restart)."""
 
 Cause = Literal["heartbeat", "stopping", "token_gone", "link_closed", "timeout"]
 
@@ -114,13 +127,27 @@ Stream = tuple[bytes, int]
 
 
 @dataclass
+class _Dead:
+    """The stream a node went with: its last number seen before, how it has beaten since."""
+
+    stream: Stream
+    seq: int
+    since_s: float = math.nan
+    """First heartbeat of its current run towards revival (NaN: none)."""
+    last_s: float = -math.inf
+
+
+@dataclass
 class _Peer:
     alive: bool = False
     last_s: float = -math.inf
     stream: Stream = (b"", 0)
     seq: int = -1
-    dead: tuple[Stream, int] | None = None
-    """(stream, seq) of the heartbeat stream that was alive when the node went."""
+    dead: _Dead | None = None
+    token_withdrawn: bool = False
+    """Its token's DELETE came and no PUT since: the stream it went with cannot revive."""
+    retired: deque[Stream] = field(default_factory=lambda: deque(maxlen=_RETIRED))
+    """Streams that said ``STOPPING`` or were superseded by a restart: never life again."""
 
 
 class HealthLedger:
@@ -138,31 +165,58 @@ class HealthLedger:
         if peer is None or not peer.alive:
             return None
         peer.alive = False
-        peer.dead = (peer.stream, peer.seq)
+        peer.dead = _Dead(peer.stream, peer.seq)
         return HealthEvent(node=name, alive=False, t_s=now_s, cause=cause)
 
     def heartbeat(self, msg: Heartbeat, stream: Stream, now_s: float) -> HealthEvent | None:
         """Take a signed heartbeat of ``msg.node`` from ``stream``."""
         peer = self._peers.setdefault(msg.node, _Peer())
+        if stream in peer.retired:
+            return None  # whatever of a finished or superseded instance is still in flight
         if msg.state == NodeState.STOPPING:
-            if stream == peer.stream:  # not an older instance's farewell
-                peer.seq = msg.seq
+            peer.retired.append(stream)
+            if peer.alive and stream == peer.stream:  # not an older instance's farewell
                 return self._go(msg.node, "stopping", now_s)
             return None
-        dead = peer.dead
-        if (peer.alive or dead is None or dead[0] != stream
-                or msg.seq >= dead[1] + REVIVE_SEQ):
-            peer.last_s = now_s
-            peer.stream, peer.seq = stream, msg.seq
-            if not peer.alive:
-                peer.alive = True
-                peer.dead = None
-                return HealthEvent(node=msg.node, alive=True, t_s=now_s, cause="heartbeat")
-        return None
+        revived = False
+        if not peer.alive:
+            dead = peer.dead
+            if dead is not None and dead.stream == stream:
+                if not self._revives(peer, dead, msg.seq, now_s):
+                    return None
+            elif dead is not None:
+                peer.retired.append(dead.stream)  # a restart: the old stream is done
+            peer.alive, peer.dead, revived = True, None, True
+        peer.last_s = now_s
+        peer.stream, peer.seq = stream, msg.seq
+        if not revived:
+            return None
+        return HealthEvent(node=msg.node, alive=True, t_s=now_s, cause="heartbeat")
+
+    @staticmethod
+    def _revives(peer: _Peer, dead: _Dead, seq: int, now_s: float) -> bool:
+        """Whether this heartbeat of the stream ``peer`` went with brings it back."""
+        if peer.token_withdrawn or seq < dead.seq + REVIVE_SEQ:
+            dead.since_s = math.nan  # the run towards revival starts (again) after these
+            return False
+        if math.isnan(dead.since_s) or now_s - dead.last_s > REVIVE_HOLD_S:
+            dead.since_s = now_s
+        dead.last_s = now_s
+        return now_s - dead.since_s >= REVIVE_HOLD_S
 
     def token_gone(self, name: str, now_s: float) -> HealthEvent | None:
         """Take the withdrawal of the liveliness token of ``name``."""
+        peer = self._peers.get(name)
+        if peer is None:
+            return None
+        peer.token_withdrawn = True
         return self._go(name, "token_gone", now_s)
+
+    def token_declared(self, name: str) -> None:
+        """Take a (re)declaration of the token of ``name``: no life, but its stream may revive."""
+        peer = self._peers.get(name)
+        if peer is not None:
+            peer.token_withdrawn = False
 
     def link_closed(self, session: bytes, now_s: float) -> list[HealthEvent]:
         """Take the closing of the zenoh link to ``session``."""
@@ -238,11 +292,13 @@ class HealthWatcher:
         self._notify(events)
 
     def _on_token(self, sample: zenoh.Sample) -> None:
-        if sample.kind != zenoh.SampleKind.DELETE:
-            return  # a token is no evidence of life: anyone may declare one
+        name = node_of_key(str(sample.key_expr))
         with self._cond:
-            events = self._record([self._ledger.token_gone(
-                node_of_key(str(sample.key_expr)), self._clock())])
+            if sample.kind != zenoh.SampleKind.DELETE:
+                # no evidence of life (anyone may declare a token), only a condition of revival
+                self._ledger.token_declared(name)
+                return
+            events = self._record([self._ledger.token_gone(name, self._clock())])
         self._notify(events)
 
     def _on_transport(self, event: Any) -> None:
