@@ -7,14 +7,15 @@ from typing import Any
 
 import pytest
 import z3
+from proof_budget import prove
 
 from control.motion import model
 from control.proofs import fk_box, joint1d, lever, liveness, mutate, reflected, relative
-from control.proofs.obligation import Obligation, TermTransform, discharge
+from control.proofs.obligation import Obligation, TermTransform
 
 
 def assert_real_counterexample(ob: Obligation) -> None:
-    result = discharge(ob, timeout_ms=60_000)
+    result = prove(ob)
     assert result.result == "counterexample", f"{ob.name}: {result.to_json()}"
     assert result.values is not None and result.exact, result.to_json()
     hypotheses, conclusion = ob.holds_at(result.values)
@@ -67,7 +68,7 @@ def test_max_admissible_mutants() -> None:
     # preserved by −B), so this mutant is proved — the domain is not what makes it safe.
     def no_domain(_t: Any, _v: Mapping[str, Any]) -> Any:
         return z3.BoolVal(True)
-    assert discharge(ob.mutated("domain", no_domain, "no-domain")).result == "proved"
+    assert prove(ob.mutated("domain", no_domain, "no-domain")).result == "proved"
     # A longer cycle than the guard assumed.
     def longer(_t: Any, v: Mapping[str, Any]) -> Any:
         return z3.And(v["t"] >= 0, v["t"] <= 2 * v["T"])
@@ -95,7 +96,7 @@ def test_reflection_mutants() -> None:
         "actuation", unmirrored, "unmirrored"))
     def any_scale(_t: Any, v: Mapping[str, Any]) -> Any:
         return v["s"] != 0
-    result = discharge(reflected.REFLECTION_IS_MODEL.mutated("direction", any_scale, "scale"))
+    result = prove(reflected.REFLECTION_IS_MODEL.mutated("direction", any_scale, "scale"))
     assert result.result == "counterexample"
 
 
@@ -108,7 +109,7 @@ def test_relative_guard_mutants() -> None:
     caught = 0
     for i in range(len(sites)):
         mutant = ob.mutated("guard", mutate.drop_addend(i), f"drop{i}")
-        if discharge(mutant).result == "counterexample":
+        if prove(mutant).result == "counterexample":
             assert_real_counterexample(mutant)
             caught += 1
     assert caught >= 3
@@ -136,7 +137,7 @@ def test_brake_harder_fails_for_a_weaker_brake() -> None:
     # A brake that delivers only half of B: the invariant (planned with B) is lost.
     def weaker(_t: Any, v: Mapping[str, Any]) -> Any:
         return v["a"] <= -v["B"] / 2
-    assert discharge(joint1d.BRAKE_HARDER).result == "proved"
+    assert prove(joint1d.BRAKE_HARDER).result == "proved"
     assert_real_counterexample(joint1d.BRAKE_HARDER.mutated("choice", weaker, "half-brake"))
 
 

@@ -11,6 +11,7 @@ import pytest
 import z3
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from proof_budget import PROOF_RLIMIT, prove
 
 from control.motion import model
 from control.motion.joint import JointLimits, integrate, joint_accel, towards_accel
@@ -32,13 +33,13 @@ def test_every_builtin_obligation_is_proved() -> None:
     obligations = Registry(OURS).all()
     assert len(obligations) >= 19
     for ob in obligations:
-        result = discharge(ob, timeout_ms=60_000)
+        result = prove(ob)
         assert result.result == "proved", result.to_json()
 
 
 def test_the_seed_controller_stalls_and_z3_shows_where() -> None:
     # DESIGN.md §2: from rest closer than (A+B)·A·T²/(2B) the seed brakes at zero speed.
-    result = discharge(joint1d.SEED_PROGRESS_AT_REST)
+    result = prove(joint1d.SEED_PROGRESS_AT_REST)
     assert result.result == "counterexample"
     assert result.replay is not None and result.replay.violated
     assert result.counterexample is not None
@@ -50,7 +51,7 @@ def test_the_seed_controller_stalls_and_z3_shows_where() -> None:
 
 def _args(tmp_path: Path, only: list[str] | None = None, kyx: bool = False) -> argparse.Namespace:
     return argparse.Namespace(json=tmp_path / "p.json", kyx=tmp_path / "kyx" if kyx else None,
-                              only=only, timeout_ms=20_000)
+                              only=only, timeout_ms=None, rlimit=PROOF_RLIMIT)
 
 
 def test_cli_json_schema_and_exit_status(tmp_path: Path, capsys: pytest.CaptureFixture[str]
@@ -64,6 +65,19 @@ def test_cli_json_schema_and_exit_status(tmp_path: Path, capsys: pytest.CaptureF
         assert o["result"] == "proved" and o["seconds"] >= 0 and o["statement"]
     assert doc["total_seconds"] >= sum(o["seconds"] for o in doc["obligations"]) * 0.5
     assert "2/2 proved" in capsys.readouterr().out
+
+
+def test_a_resource_limit_stops_a_proof_the_same_way_at_any_load(tmp_path: Path) -> None:
+    # Z3's own step count, not the clock: far too small a budget stops the slowest proof.
+    code = main(["prove", "--only", "lever-arm-reduction", "--rlimit", "1000", "--json",
+                 str(tmp_path / "out.json")])
+    assert code == 1
+    (doc,) = json.loads((tmp_path / "out.json").read_text())["obligations"]
+    assert doc["result"] == "unknown" and doc["reason"] == "max. resource limit exceeded"
+    with pytest.raises(ConfigError, match="give timeout_ms, rlimit or both"):
+        discharge(joint1d.SEED_BRAKE, timeout_ms=None)
+    with pytest.raises(ConfigError, match="rlimit must be positive, got 0"):
+        discharge(joint1d.SEED_BRAKE, rlimit=0)
 
 
 def test_a_failing_obligation_makes_the_exit_status_non_zero(

@@ -4,8 +4,8 @@ from collections.abc import Mapping
 from typing import Any
 
 import z3
+from proof_budget import prove
 
-from control.proofs.obligation import discharge
 from control.proofs.registry import PROVIDERS, Registry
 from control.safety.proofs import SP_ACCEL, SP_CONST, SP_CONTACT, SP_ROOT, obligations
 
@@ -16,7 +16,7 @@ def test_safety_obligations_are_registered_and_proved() -> None:
     names = {ob.name for ob in Registry(("control.safety.proofs",)).all()}
     for ob in obligations():
         assert ob.name in names
-        result = discharge(ob, timeout_ms=60_000)
+        result = prove(ob)
         assert result.result == "proved", result.to_json()
 
 
@@ -28,7 +28,7 @@ def test_dropping_the_stopping_distance_gives_a_real_counterexample() -> None:
         return g >= vh * tr + vv * tr + m
 
     mutant = SP_CONST.mutated("separation", weaker, "no-stopping-distance")
-    result = discharge(mutant, timeout_ms=60_000)
+    result = prove(mutant)
     assert result.result == "counterexample"
     assert result.replay is not None and result.replay.violated
 
@@ -42,7 +42,7 @@ def test_direction_aware_claim_needs_the_clamp_at_zero() -> None:
         vv, vc, tr, a, m, g = v["v"], v["v_c"], v["T_r"], v["a_s"], v["M"], v["g"]
         return g >= sep.human_travel_accel(vn, ah, T) + sep.robot_travel(vv, vc, tr, a) + m
 
-    result = discharge(SP_ACCEL.mutated("separation", unclamped), timeout_ms=60_000)
+    result = prove(SP_ACCEL.mutated("separation", unclamped))
     assert result.result == "counterexample"
     assert result.replay is not None and result.replay.violated
 
@@ -52,7 +52,7 @@ def test_root_claim_fails_for_the_smaller_root() -> None:
         c2, c1, r, w = v["c2"], v["c1"], v["r"], v["w"]
         return w > (-c1 - r) / (2 * c2)
 
-    assert discharge(SP_ROOT.mutated("above", smaller)).result == "counterexample"
+    assert prove(SP_ROOT.mutated("above", smaller)).result == "counterexample"
     assert z3.is_bool(SP_ROOT.claim().formula())
 
 
@@ -64,12 +64,11 @@ def test_contact_speed_from_the_stamp_speed_alone_is_refuted() -> None:
         closing = z3.If(vn >= 0, vn, 0 * vn)
         return vc == z3.If(V - closing >= 0, V - closing, 0 * V)
 
-    result = discharge(SP_CONTACT.mutated("contact_speed", stamp_speed_only, "stamp-speed"),
-                       timeout_ms=60_000)
+    result = prove(SP_CONTACT.mutated("contact_speed", stamp_speed_only, "stamp-speed"))
     assert result.result == "counterexample"
     assert result.replay is not None and result.replay.violated, result.replay
     # The claim as registered (with a_h·T_r) is proved.
-    assert discharge(SP_CONTACT, timeout_ms=60_000).result == "proved"
+    assert prove(SP_CONTACT).result == "proved"
 
 
 def test_contact_speed_without_the_braking_stretch_is_refuted() -> None:
@@ -81,7 +80,6 @@ def test_contact_speed_without_the_braking_stretch_is_refuted() -> None:
         closing = z3.If(cap <= rising, cap, rising)
         return vc == z3.If(V - closing >= 0, V - closing, 0 * V)
 
-    result = discharge(SP_CONTACT.mutated("contact_speed", reaction_only, "reaction-only"),
-                       timeout_ms=60_000)
+    result = prove(SP_CONTACT.mutated("contact_speed", reaction_only, "reaction-only"))
     assert result.result == "counterexample"
     assert result.replay is not None and result.replay.violated, result.replay

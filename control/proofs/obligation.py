@@ -202,8 +202,23 @@ def format_fraction(x: Fraction) -> str:
     return f"{x.numerator}/{x.denominator} (≈{float(x):.6g})"
 
 
-def make_solver(kind: SolverKind, timeout_ms: int) -> Any:
-    """Build a Z3 solver of the given kind with a timeout [ms]."""
+def check_limits(timeout_ms: int | None, rlimit: int | None) -> None:
+    """Refuse limits that are not positive, or no limit at all (a proof may never return)."""
+    if timeout_ms is None and rlimit is None:
+        raise ConfigError("give timeout_ms, rlimit or both: without a limit Z3 may never "
+                          "return")
+    if timeout_ms is not None and timeout_ms <= 0:
+        raise ConfigError(f"timeout_ms must be positive, got {timeout_ms}")
+    if rlimit is not None and rlimit <= 0:
+        raise ConfigError(f"rlimit must be positive, got {rlimit}")
+
+
+def make_solver(kind: SolverKind, timeout_ms: int | None, rlimit: int | None = None) -> Any:
+    """Build a Z3 solver of the given kind with a timeout [ms] and/or a resource limit.
+
+    rlimit counts Z3's own steps, so a verdict under it is the same at any machine load; a
+    timeout's is not (None: no such limit).
+    """
     if kind == "nlsat":
         # Quantifier-free nonlinear real arithmetic: nlsat decides it.
         solver = z3.SolverFor("QF_NRA")
@@ -211,22 +226,26 @@ def make_solver(kind: SolverKind, timeout_ms: int) -> Any:
         solver = z3.Then("simplify", "solve-eqs", "smt").solver()
     else:
         raise ConfigError(f"solver kind {kind!r} is not one of 'nlsat', 'smt'")
-    solver.set("timeout", timeout_ms)
+    if timeout_ms is not None:
+        solver.set("timeout", timeout_ms)
+    if rlimit is not None:
+        solver.set("rlimit", rlimit)
     return solver
 
 
-def discharge(obligation: Obligation, timeout_ms: int = 20_000) -> ObligationResult:
+def discharge(obligation: Obligation, timeout_ms: int | None = 20_000, *,
+              rlimit: int | None = None) -> ObligationResult:
     """Prove `obligation` by asking Z3 for a model of its negation.
 
     unsat -> "proved"; sat -> "counterexample" with exact values and a replay; anything else
-    (timeout, incompleteness) -> "unknown" with Z3's reason.
+    (a limit reached, incompleteness) -> "unknown" with Z3's reason. timeout_ms: wall-clock
+    limit [ms]; rlimit: Z3's resource limit (see `make_solver`); None: no such limit.
     """
-    if timeout_ms <= 0:
-        raise ConfigError(f"timeout_ms must be positive, got {timeout_ms}")
+    check_limits(timeout_ms, rlimit)
     started = time.perf_counter()
     v = obligation.z3_vars()
     claim = obligation.claim(v)
-    solver = make_solver(obligation.solver, timeout_ms)
+    solver = make_solver(obligation.solver, timeout_ms, rlimit)
     solver.add(z3.Not(claim.formula()))
     answer = solver.check()
     if answer == z3.unsat:
@@ -246,11 +265,12 @@ def discharge(obligation: Obligation, timeout_ms: int = 20_000) -> ObligationRes
                             time.perf_counter() - started, reason=solver.reason_unknown())
 
 
-def solve_counterexample(obligation: Obligation,
-                         timeout_ms: int = 20_000) -> tuple[dict[str, Fraction], bool] | None:
+def solve_counterexample(obligation: Obligation, timeout_ms: int | None = 20_000, *,
+                         rlimit: int | None = None) -> tuple[dict[str, Fraction], bool] | None:
     """Exact counterexample values (and exactness) if Z3 finds one, else None."""
+    check_limits(timeout_ms, rlimit)
     v = obligation.z3_vars()
-    solver = make_solver(obligation.solver, timeout_ms)
+    solver = make_solver(obligation.solver, timeout_ms, rlimit)
     solver.add(z3.Not(obligation.claim(v).formula()))
     if solver.check() != z3.sat:
         return None

@@ -27,6 +27,9 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
                         help="prove only these obligations")
     parser.add_argument("--timeout-ms", type=int, default=20_000,
                         help="Z3 time limit per obligation [ms] (default 20000)")
+    parser.add_argument("--rlimit", type=int, default=None, metavar="N",
+                        help="also a Z3 resource limit per obligation: Z3's own step count, so "
+                        "the verdict does not depend on the machine's load (default: none)")
     parser.set_defaults(func=run)
 
 
@@ -43,7 +46,7 @@ def prove_and_report(registry: Registry, args: argparse.Namespace) -> int:
 
     obligations = registry.select(args.only)
     started = time.perf_counter()
-    results = [discharge(ob, args.timeout_ms) for ob in obligations]
+    results = [discharge(ob, args.timeout_ms, rlimit=args.rlimit) for ob in obligations]
     total = time.perf_counter() - started
     width = max(len(r.name) for r in results)
     for r in results:
