@@ -148,8 +148,9 @@ def test_after_a_token_delete_the_same_stream_revives_only_with_its_token_back()
     ledger, t = started()
     ledger.token_gone(NODE, t)
     events, t = feed(ledger, S, range(10, 10 + round(2 * REVIVE_HOLD_S / DT)), t)
-    assert events == []
+    assert events == [] and ledger.token_withdrawn(NODE)
     ledger.token_declared(NODE)
+    assert not ledger.token_withdrawn(NODE)
     n = round(REVIVE_HOLD_S / DT)
     events, t = feed(ledger, S, range(100, 101 + n), t)
     assert events == [(True, "heartbeat")]
@@ -161,3 +162,17 @@ def test_a_closed_link_kills_and_frames_in_flight_do_not_revive() -> None:
     assert pairs(ledger.link_closed(S[0], t)) == [(False, "link_closed")]
     assert feed(ledger, S, range(10, 9 + REVIVE_SEQ), t, dt_s=0.0)[0] == []
     assert ledger.alive() == frozenset()
+
+
+def test_an_old_tokens_delete_after_a_restart_counts_and_the_new_stream_comes_back() -> None:
+    # zenoh may deliver the old token's DELETE after the new instance's first heartbeat; a
+    # DELETE cannot say whose it is, so it counts (the arm brakes), and the new stream comes
+    # back like any stream after a DELETE: with its token declared, after the hold.
+    ledger, t = started()
+    ledger.heartbeat(beat(10, NodeState.STOPPING), S, t)
+    assert pairs([ledger.heartbeat(beat(0), RESTARTED, t)]) == [(True, "heartbeat")]
+    assert pairs([ledger.token_gone(NODE, t)]) == [(False, "token_gone")]
+    ledger.token_declared(NODE)  # the new instance's token
+    n = round(REVIVE_HOLD_S / DT)
+    events, t = feed(ledger, RESTARTED, range(1, 1 + REVIVE_SEQ + n), t)
+    assert events == [(True, "heartbeat")]

@@ -268,15 +268,23 @@ def test_watcher_sees_token_arrive_and_leave(cell: dict[str, Node]) -> None:
         assert watcher.wait_until("perception", True, DEADLINE_S)
         early.close()
         assert watcher.wait_until("perception", False, DEADLINE_S)
+        # Restart once the watcher has the old token's DELETE too: zenoh may deliver it after
+        # the next instance's first heartbeat, and a DELETE always counts (that order is in
+        # tests/test_health_ledger.py). The heartbeats early had queued may still come after
+        # the restart: they must not count.
+        deadline = time.monotonic() + DEADLINE_S
+        while not watcher.token_withdrawn("perception"):
+            assert time.monotonic() < deadline, "the watcher never saw the token go"
+            time.sleep(0.005)
         with AliveToken(a):
             assert watcher.wait_until("perception", True, DEADLINE_S)
         assert watcher.wait_until("perception", False, DEADLINE_S)
         events = []
         while (e := watcher.next_event(0.0)) is not None:
-            events.append((e.node, e.alive, e.cause))
+            events.append((e.node, e.alive, e.cause, e.t_s))
         # Closing says STOPPING (signed) and withdraws the token; whichever comes first counts.
         assert [e[:2] for e in events] == [("perception", True), ("perception", False),
-                                           ("perception", True), ("perception", False)]
+                                           ("perception", True), ("perception", False)], events
         assert {e[2] for e in events if not e[1]} <= {"stopping", "token_gone"}
 
 

@@ -232,6 +232,11 @@ class HealthLedger:
         """Names of the nodes alive now."""
         return frozenset(n for n, p in self._peers.items() if p.alive)
 
+    def token_withdrawn(self, name: str) -> bool:
+        """Whether the token of ``name`` (a node heard from) was withdrawn, not declared since."""
+        peer = self._peers.get(name)
+        return peer is not None and peer.token_withdrawn
+
 
 class HealthWatcher:
     """Follows the health of every node of the cell (see the module docstring).
@@ -336,6 +341,15 @@ class HealthWatcher:
     def is_alive(self, name: str) -> bool:
         """Whether ``name`` is alive now."""
         return name in self.alive()
+
+    def token_withdrawn(self, name: str) -> bool:
+        """Whether this watcher has taken the DELETE of ``name``'s token (and no PUT since).
+
+        No evidence of life either way; zenoh may deliver a token's DELETE after heartbeats
+        sent later, so a test that restarts a node waits for this first.
+        """
+        with self._cond:
+            return self._ledger.token_withdrawn(name)
 
     def wait_until(self, name: str, alive: bool, timeout_s: float) -> bool:
         """Wait until ``name`` is (or is no longer) alive; False when ``timeout_s`` passes."""
