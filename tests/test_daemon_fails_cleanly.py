@@ -115,7 +115,7 @@ cell = "sigint"
 listen = ["tcp/127.0.0.1:{free_port()}"]
 [supervisor]
 nodes = ["safety", "simulation"]
-stop_timeout_s = 2.0
+stop_timeout_s = 20.0
 """)
     proc = subprocess.Popen([sys.executable, "-m", "hri", "run", "--config", str(path),
                              "--duration-s", "600"], stderr=subprocess.PIPE, text=True,
@@ -124,9 +124,10 @@ stop_timeout_s = 2.0
     try:
         assert lines.wait_for('"msg": "node started"', 2, 120.0), lines.lines[-20:]
         proc.send_signal(signal.SIGINT)
-        # stop_timeout_s bounds the stop; the rest is the interpreter's exit. The duration
-        # (600 s) it used to wait out is far beyond.
-        rc = proc.wait(timeout=30.0)
+        # stop_timeout_s bounds the stop, generously: a node killed at it fails the test below,
+        # and two loaded cores may take seconds to run a node's exit. The rest is the
+        # interpreter's exit. The duration (600 s) it used to wait out is far beyond.
+        rc = proc.wait(timeout=90.0)
     finally:
         if proc.poll() is None:
             proc.kill()

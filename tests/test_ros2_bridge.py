@@ -44,7 +44,8 @@ rosbags = pytest.importorskip("rosbags.typesys", reason="pip install -e .[ros2] 
 STORE = rosbags.get_typestore(rosbags.Stores.ROS2_JAZZY)
 T = STORE.types
 
-WAIT_S = 5.0
+WAIT_S = 30.0  # a deadline for an event, never a wait: generous, for 2 cores that a parallel
+# test saturates (graph tokens and first samples come in well under a second otherwise)
 WALL_NS = 1_700_000_000_000_000_000
 JOINTS = tuple(f"panda_joint{i}" for i in range(1, 8))
 HASH = {  # the published RIHS01 hashes (sources: tests/test_ros2_interop.py)
