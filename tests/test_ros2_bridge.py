@@ -246,16 +246,19 @@ def test_the_graph_sees_the_bridge_node_and_its_topics() -> None:
             f"@ros2_lv/0/{zid}/0/0/NN/%/%cell1/hri_bridge",
             f"@ros2_lv/0/{zid}/0/1/MP/%/%cell1/hri_bridge/%speed_ovr/"
             f"std_msgs::msg::dds_::Float64_/{HASH['Float64']}/::,10:,:,:,,",
+            f"@ros2_lv/0/{zid}/0/2/MP/%/%cell1/hri_bridge/%hri%link_speed_limits/"
+            f"std_msgs::msg::dds_::Float64MultiArray_/{HASH['Float64MultiArray']}/::,10:,:,:,,",
             f"@ros2_lv/0/{zid}/0/3/MP/%/%cell1/hri_bridge/%hri%hitboxes/"
             f"visualization_msgs::msg::dds_::MarkerArray_/{HASH['MarkerArray']}/::,10:,:,:,,",
         }
         watch = Tokens(r.ros_side)
         try:
+            # all four: zenoh may deliver one session's tokens in any order
             tokens = watch.wait(lambda alive: want <= alive)
         finally:
             watch.close()
         mine = {t for t in tokens if t.startswith(f"@ros2_lv/0/{zid}/")}
-        assert len(mine) == 4, mine  # node + override + limits + hitboxes (no arm-state role)
+        assert mine == want, mine  # node + override + limits + hitboxes (no arm-state role)
 
 
 def test_a_plain_joint_state_publisher_drives_the_arm_state() -> None:
