@@ -16,6 +16,14 @@ command reached the arm: total = applied − stamp, broken down into
 - to_controller: zenoh hop + wait for the next control period (up to T);
 - to_arm: decision + zenoh hop + wait for the arm's period.
 
+With ``--depth`` a command carries the older of its hitboxes' and its occupancy's stamps, so a
+frame's latency is measured on the depth frames (every ``[depth].every``-th) and runs through
+the depth path; ``depth.stages_ms`` breaks it down from the frame's skeletons published:
+depth_wait (until its cloud is published), depth_hop (zenoh hop + until the safety node takes
+the cloud), occupancy (its hitboxes + the occupancy stage), to_controller (hop + until the
+controller takes the occupancy into use), to_arm (decision + hop + the arm's period);
+``depth_stage_ms`` and ``occupancy_stage_ms`` are the two stages' own wall times.
+
 Memory settings are the daemon's too: the perception process limits glibc's malloc arenas and
 trims its heap every ``live.TRIM_S`` (`hri.pipeline.memory`; done by `run_node` in the process
 mode, and here for the one process of ``--mode threads``, where the arena limit then holds for
@@ -80,8 +88,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 MARKS = ("taken", "perceived", "safety", "released", "applied")
-DEPTH_MARKS = ("occupied",)
-"""With --depth: the safety node published the frame's occupancy."""
+DEPTH_MARKS = ("depth_sent", "depth_taken", "occupied", "depth_released")
+"""With --depth: the frame's cloud published by perception, taken off its subscriber by the
+safety node, its occupancy published, that occupancy taken into use by the controller."""
+DEPTH_STAGES = ("depth_wait", "depth_hop", "occupancy", "to_controller", "to_arm")
+COSTS = ("depth_stage", "occupancy_stage")
+"""With --depth, per depth frame: the depth stage's and the occupancy stage's own wall time [s]
+(the perception node's worker thread; the safety node's judging of the cloud)."""
 Marks = dict[str, dict[float, float]]
 
 
@@ -127,17 +140,35 @@ def _attach(built: Any, marks: Marks, measuring: Any) -> None:
                 marks[kind][stamp] = clock.now()
         return record
 
+    def timed(kind: str, call: Any, stamp_of: Any) -> Any:
+        def run(arg: Any) -> Any:
+            t0 = time.perf_counter()
+            try:
+                return call(arg)
+            finally:
+                if measuring.is_set():
+                    marks[kind][stamp_of(arg)] = time.perf_counter() - t0
+        return run
+
     node = built.node
     if built.name == "perception":
         node.on_taken = mark("taken")
         node.on_published = mark("perceived")
+        node.on_depth_published = mark("depth_sent")
+        if node.depth is not None:
+            node._compute_depth = timed("depth_stage", node._compute_depth,
+                                        lambda item: item.frame.stamp_s)
     elif built.name == "safety":
         node.on_processed = mark("safety")
         if node.occupancy is not None:
             occupied = mark("occupied")
             node.on_occupancy = lambda res: occupied(res.hitboxes.stamp_s)
+            node.on_depth_taken = mark("depth_taken")
+            node.process_depth = timed("occupancy_stage", node.process_depth,
+                                       lambda cloud: cloud.stamp_s)
     elif built.name == "controller":
         node.on_release = mark("released")
+        node.on_depth_release = mark("depth_released")
     elif built.name == "simulation":
         node.on_apply = mark("applied")
 
@@ -151,7 +182,7 @@ def _node_process(name: str, cfg: Any, origin: float, port: int, keys: Any, read
     from hri.pipeline.memory import rss_mib
     from hri.transport.config import loopback_peer
 
-    marks: Marks = {k: {} for k in (*MARKS, *DEPTH_MARKS)}
+    marks: Marks = {k: {} for k in (*MARKS, *DEPTH_MARKS, *COSTS)}
     stop = threading.Event()
     pace: list[Any] = []
     cpu: list[float] = []
@@ -230,7 +261,7 @@ def _run_processes(args: argparse.Namespace) -> dict[str, Any]:
                 proc.join(15.0)
                 if proc.is_alive():
                     proc.kill()
-    marks: Marks = {k: {} for k in (*MARKS, *DEPTH_MARKS)}
+    marks: Marks = {k: {} for k in (*MARKS, *DEPTH_MARKS, *COSTS)}
     cpu: dict[str, float] = {}
     rss: dict[str, float] = {}
     p0 = p1 = None
@@ -349,6 +380,21 @@ def _run_threads(args: argparse.Namespace) -> dict[str, Any]:
     return report
 
 
+def _depth_stages(marks: Marks) -> dict[str, dict[str, float]]:
+    """Return the depth path (`DEPTH_STAGES`) of the depth frames whose command reached the arm."""
+    keys = ("perceived", *DEPTH_MARKS, "applied")
+    stages: dict[str, list[float]] = {k: [] for k in DEPTH_STAGES}
+    for s in sorted(marks["applied"]):
+        got = [marks[k].get(s) for k in keys]
+        if any(g is None for g in got):
+            continue
+        t = [float(g) for g in got if g is not None]
+        for name, a, b in zip(DEPTH_STAGES, t[:-1], t[1:], strict=True):
+            stages[name].append(b - a)
+    return {k: {"p50": summarize(np.asarray(v) * 1e3)["p50"],
+                "p99": summarize(np.asarray(v) * 1e3)["p99"]} for k, v in stages.items()}
+
+
 def _report(args: argparse.Namespace, marks: Marks, delivered: int, dropped: int,
             unreadable: int, wall_s: float, cores: dict[str, float], input_hz: float, cfg: Any,
             arm_phase: float) -> dict[str, Any]:
@@ -369,6 +415,9 @@ def _report(args: argparse.Namespace, marks: Marks, delivered: int, dropped: int
         occ = [marks["occupied"][s] - s for s in marks["applied"] if s in marks["occupied"]]
         o = summarize(np.asarray(occ) * 1e3)
         depth = {"stamp_to_occupancy_ms": {"p50": o["p50"], "p99": o["p99"], "n": o["n"]},
+                 "stages_ms": _depth_stages(marks),
+                 **{f"{k}_ms": {q: summarize(np.asarray(list(marks[k].values())) * 1e3)[q]
+                                for q in ("p50", "p99", "n")} for k in COSTS},
                  "pair": list(cfg.depth.views), "scale": cfg.depth.scale,
                  "rate_hz": input_hz / cfg.depth.every}
     return {

@@ -131,6 +131,8 @@ class ControllerNode:
         self.on_outcome = on_outcome
         self.on_release: Callable[[float, float], None] | None = None
         """Called (perception stamp, now) when a hitbox set comes into use."""
+        self.on_depth_release: Callable[[float, float], None] | None = None
+        """Called (depth stamp, now) when an occupancy frame comes into use."""
         self._pending: collections.deque[HitboxSet] = collections.deque(maxlen=256)
         self._current: HitboxArrays | None = None
         self._current_stamp = -math.inf
@@ -191,7 +193,10 @@ class ControllerNode:
             if self._sub_occ is not None:
                 for occ in self._sub_occ.drain():
                     self.depth.offer(occ)
+            before = self.depth.stamp_s
             self.depth.release(now_s)
+            if self.on_depth_release is not None and self.depth.stamp_s > before:
+                self.on_depth_release(self.depth.stamp_s, now_s)
         keep: collections.deque[HitboxSet] = collections.deque(maxlen=self._pending.maxlen)
         for msg in self._pending:
             if msg.stamp_s + self.release_delay_s > now_s:

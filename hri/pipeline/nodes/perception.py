@@ -321,6 +321,8 @@ class PerceptionNode:
         """Called with the frame's stamp when a step starts on it (benchmarks)."""
         self.on_published: Callable[[float], None] | None = None
         """Called with the frame's stamp right after its set is published (benchmarks)."""
+        self.on_depth_published: Callable[[float], None] | None = None
+        """Called with the frame's stamp right after its depth cloud is published (benchmarks)."""
         self._clock = clock
         self._max_gap_s = max_gap_s
         self._alpha = velocity_alpha
@@ -402,6 +404,8 @@ class PerceptionNode:
         self.counters.depth_frames += 1
         if self._pub_depth is not None:
             self._pub_depth.publish(got.cloud)
+            if self.on_depth_published is not None:
+                self.on_depth_published(got.cloud.stamp_s)
         return got
 
     def close(self) -> None:

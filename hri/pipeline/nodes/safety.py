@@ -195,6 +195,8 @@ class SafetyNode:
         self.depth_wait_s = depth_wait_s
         self.on_occupancy: Callable[[OccupancyResult], None] | None = None
         """Called with each depth frame's result once its occupancy is published (sinks)."""
+        self.on_depth_taken: Callable[[float], None] | None = None
+        """Called with a depth cloud's stamp when the node takes it off its subscriber."""
         self.depth_counts: collections.Counter[str] = collections.Counter()
         """Depth frames: processed, invalid, with unexplained occupancy, without arm state."""
         self._clock = clock
@@ -307,6 +309,8 @@ class SafetyNode:
             now = self._clock()
             for c in self._sub_depth.drain():
                 self._pending.append((now, c))
+                if self.on_depth_taken is not None:
+                    self.on_depth_taken(c.stamp_s)
         self._flush_depth(force=False)
 
     def sync_depth(self, depth_sent: int, arm_states_sent: int, timeout_s: float) -> bool:
