@@ -157,16 +157,22 @@ class PaceStats:
 def paced_recording(scene: Scene, clock: PlayClock, every: int,
                     stop: threading.Event,
                     stats: PaceStats | None = None) -> Iterator[SourceItem]:
-    """Yield the recording's frames at the recorded rate, following the shared timeline.
+    """Return the recording's frames at the recorded rate, following the shared timeline.
 
-    Only every ``every``-th tick is delivered (the perception rate). Each request gets the
-    newest tick already "captured" (play time past its stamp), or sleeps until the next one
-    is; ticks a slow consumer missed are dropped and counted in ``stats``, never queued.
+    The recording is decoded here, before the first frame is asked for, so a node counts as
+    built (``on_built``) once its frames are ready, not seconds into its run. Only every
+    ``every``-th tick is delivered (the perception rate). Each request gets the newest tick
+    already "captured" (play time past its stamp), or sleeps until the next one is; ticks a
+    slow consumer missed are dropped and counted in ``stats``, never queued.
     """
-    src = scene.source
     cache: dict[int, dict[str, Any]] = {}
-    for item in replace_loop(src):
+    for item in replace_loop(scene.source):
         cache[item.frame.frame_index] = dict(item.frame.views)
+    return _paced(scene, cache, clock, every, stop, stats)
+
+
+def _paced(scene: Scene, cache: dict[int, dict[str, Any]], clock: PlayClock, every: int,
+           stop: threading.Event, stats: PaceStats | None) -> Iterator[SourceItem]:
     if not cache:
         return
     tl = scene.timeline
