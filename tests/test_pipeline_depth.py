@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import runpy
 import sys
+import threading
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -14,7 +15,12 @@ import pytest
 from control.arm.kinematics import link_segments
 from control.arm.robots import get_robot
 from control.safety.hitboxes import HitboxArrays, HitboxModel
-from control.safety.occupancy import Background, UnexplainedOccupancy, UnexplainedParams
+from control.safety.occupancy import (
+    Background,
+    OccupancyResult,
+    UnexplainedOccupancy,
+    UnexplainedParams,
+)
 from hri.core.errors import ConfigError
 from hri.core.messages import (
     ArmState,
@@ -22,6 +28,7 @@ from hri.core.messages import (
     DepthCloud,
     Hitbox,
     Occupancy,
+    SafetyMap,
     Skeleton3D,
     SkeletonSet,
 )
@@ -38,7 +45,8 @@ from hri.pipeline.nodes.depth_gate import DepthGate
 from hri.pipeline.nodes.perception import Detector, PerceptionNode, ViewKeypoints
 from hri.pipeline.nodes.safety import SafetyNode, safety_params
 from hri.pipeline.nodes.source import SourceItem
-from hri.pipeline.replay import run_replay
+from hri.pipeline.replay import Cell, run_replay
+from hri.transport.keys import Topic
 
 Q = np.array([0.0, -0.3, 0.0, -2.2, 0.0, 1.9, 0.8])
 PAIR = {"enabled": True, "left": "sl", "right": "sr"}
@@ -168,6 +176,64 @@ def test_safety_node_explains_the_frame_and_self_filters() -> None:
     # it: both blobs and the arm are unknown.
     early = node.process_depth(replace(cloud, stamp_s=1.0))
     assert len(early.hitboxes) == 3 and node.depth_counts["no_arm_state"] == 2
+
+
+def test_the_safety_node_judges_a_cloud_when_it_comes_and_before_the_heat_map() -> None:
+    robot = get_robot("panda")
+    cfg = replace(SafetyConfig(), uncertainty="reported", map_every=1)
+    occ = UnexplainedOccupancy(UnexplainedParams(shadow=0.0),
+                               Background(np.zeros(0, np.int64), 0.05, 0))
+    cloud = DepthCloud(stamp_s=2.0, frame_index=5,
+                       points=_blob((2.0, -1.0, 1.0)).astype(np.float32),
+                       viewpoint=np.zeros(3), voxel_size=0.05, valid_fraction=0.9)
+    with Cell.loopback("wake", names=("perception", "safety", "controller")) as cell:
+        n = cell.nodes
+        # depth_wait_s far longer than the test: only the cloud's arrival can wake the node
+        node = SafetyNode(cfg, safety_params(cfg, ControllerConfig()), robot, n["safety"],
+                          occupancy=occ, model=HitboxModel(), depth_wait_s=600.0)
+        judged, taken = threading.Event(), threading.Event()
+        events: list[str] = []
+        heatmap = node.heatmap
+
+        def occupied(_res: OccupancyResult) -> None:
+            events.append("occupancy")
+            judged.set()
+
+        def mapped(hb: HitboxArrays) -> SafetyMap:
+            events.append("map")
+            return heatmap(hb)
+
+        node.on_occupancy = occupied
+        node.heatmap = mapped  # type: ignore[method-assign]
+        node.on_depth_taken = lambda _stamp: taken.set()
+        skeletons, depth = n["perception"].publisher(Topic.SKELETONS), \
+            n["perception"].publisher(Topic.DEPTH)
+        assert skeletons.wait_matched(10.0) and depth.wait_matched(10.0)
+        skeletons.publish(_person(2.0, (2.0, 1.0, 1.0)))
+        assert node.step(30.0) is not None  # the frame's hitboxes, published at once
+        waiting = threading.Thread(target=node.step, args=(600.0,), daemon=True)
+        waiting.start()  # no skeleton set comes next: the node waits on both topics
+        depth.publish(cloud)
+        try:
+            assert judged.wait(30.0), "the cloud waited for the next skeleton set"
+        finally:
+            skeletons.publish(_person(2.1, (2.0, 1.0, 1.0)))  # ends a wait for skeletons
+            waiting.join(30.0)
+        assert node.occupancy_sent == 1 and node.depth_counts["frames"] == 1
+        # A cloud that came before its frame's skeleton set waits for its hitboxes, then goes
+        # out ahead of that set's heat-map (the map is for tools; the occupancy is guarded).
+        node.step(30.0)  # the set of 2.1, if the wait above did not take it
+        taken.clear()
+        depth.publish(replace(cloud, stamp_s=3.0, frame_index=6))
+        for _ in range(100):
+            if taken.is_set():
+                break
+            node.step(0.3)  # wakes when the cloud comes; it waits for hitboxes of 3.0
+        assert taken.is_set() and node.occupancy_sent == 1
+        del events[:]
+        skeletons.publish(_person(3.0, (2.0, 1.0, 1.0)))
+        assert node.step(30.0) is not None
+        assert events == ["occupancy", "map"] and node.occupancy_sent == 2
 
 
 REPO = Path(__file__).resolve().parents[1]

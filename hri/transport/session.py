@@ -175,7 +175,8 @@ class TypedSubscriber(Generic[M]):
 
     The callback, when given, runs on a zenoh thread and must be quick; an exception it raises is
     logged and counted, never propagated into zenoh. ``sender_callback`` is the same with the
-    `Sender` of each message (liveness judges the signing session).
+    `Sender` of each message (liveness judges the signing session). ``wake`` is set whenever
+    a message is queued.
     """
 
     def __init__(self, session: zenoh.Session, key: str, topic: Topic, *, verifier: Verifier,
@@ -183,7 +184,8 @@ class TypedSubscriber(Generic[M]):
                  callback: Callable[[M], None] | None = None,
                  sender_callback: Callable[[M, Sender], None] | None = None,
                  queue_size: int = 16, max_bytes: int = DEFAULT_MAX_BYTES,
-                 clock: Callable[[], float] = time.monotonic) -> None:
+                 clock: Callable[[], float] = time.monotonic,
+                 wake: threading.Event | None = None) -> None:
         if queue_size < 1:
             raise ConfigError(f"queue_size is {queue_size}; it must be >= 1")
         if callback is not None and sender_callback is not None:
@@ -198,6 +200,7 @@ class TypedSubscriber(Generic[M]):
         self._queued = callback is None and sender_callback is None
         self._max_bytes = max_bytes
         self._clock = clock
+        self._wake = wake
         self._lock = threading.Lock()
         self._ready = threading.Condition(self._lock)
         self._queue: collections.deque[tuple[float, M]] = collections.deque(maxlen=queue_size)
@@ -258,6 +261,8 @@ class TypedSubscriber(Generic[M]):
                 self._queue.append((self._clock(), typed))
                 self._handled += 1
                 self._ready.notify_all()
+                if self._wake is not None:
+                    self._wake.set()
         if not self._queued:
             try:
                 if self._sender_callback is not None:
@@ -422,39 +427,52 @@ class Node:
     @overload
     def subscriber(self, topic: Literal[Topic.SKELETONS], *, node: str | None = None,
                    callback: Callable[[SkeletonSet], None] | None = None, queue_size: int = 16,
-                   max_bytes: int = DEFAULT_MAX_BYTES) -> TypedSubscriber[SkeletonSet]: ...
+                   max_bytes: int = DEFAULT_MAX_BYTES,
+                   wake: threading.Event | None = None) -> TypedSubscriber[SkeletonSet]: ...
     @overload
     def subscriber(self, topic: Literal[Topic.HITBOXES], *, node: str | None = None,
                    callback: Callable[[HitboxSet], None] | None = None, queue_size: int = 16,
-                   max_bytes: int = DEFAULT_MAX_BYTES) -> TypedSubscriber[HitboxSet]: ...
+                   max_bytes: int = DEFAULT_MAX_BYTES,
+                   wake: threading.Event | None = None) -> TypedSubscriber[HitboxSet]: ...
     @overload
     def subscriber(self, topic: Literal[Topic.SAFETY_MAP], *, node: str | None = None,
                    callback: Callable[[SafetyMap], None] | None = None, queue_size: int = 16,
-                   max_bytes: int = DEFAULT_MAX_BYTES) -> TypedSubscriber[SafetyMap]: ...
+                   max_bytes: int = DEFAULT_MAX_BYTES,
+                   wake: threading.Event | None = None) -> TypedSubscriber[SafetyMap]: ...
     @overload
     def subscriber(self, topic: Literal[Topic.SPEED_LIMITS], *, node: str | None = None,
                    callback: Callable[[SpeedLimits], None] | None = None, queue_size: int = 16,
-                   max_bytes: int = DEFAULT_MAX_BYTES) -> TypedSubscriber[SpeedLimits]: ...
+                   max_bytes: int = DEFAULT_MAX_BYTES,
+                   wake: threading.Event | None = None) -> TypedSubscriber[SpeedLimits]: ...
     @overload
     def subscriber(self, topic: Literal[Topic.COMMAND], *, node: str | None = None,
                    callback: Callable[[SpeedCommand], None] | None = None, queue_size: int = 16,
-                   max_bytes: int = DEFAULT_MAX_BYTES) -> TypedSubscriber[SpeedCommand]: ...
+                   max_bytes: int = DEFAULT_MAX_BYTES,
+                   wake: threading.Event | None = None) -> TypedSubscriber[SpeedCommand]: ...
     @overload
     def subscriber(self, topic: Literal[Topic.ARM_STATE], *, node: str | None = None,
                    callback: Callable[[ArmState], None] | None = None, queue_size: int = 16,
-                   max_bytes: int = DEFAULT_MAX_BYTES) -> TypedSubscriber[ArmState]: ...
+                   max_bytes: int = DEFAULT_MAX_BYTES,
+                   wake: threading.Event | None = None) -> TypedSubscriber[ArmState]: ...
     @overload
     def subscriber(self, topic: Literal[Topic.HEARTBEAT], *, node: str | None = None,
                    callback: Callable[[Heartbeat], None] | None = None, queue_size: int = 16,
-                   max_bytes: int = DEFAULT_MAX_BYTES) -> TypedSubscriber[Heartbeat]: ...
+                   max_bytes: int = DEFAULT_MAX_BYTES,
+                   wake: threading.Event | None = None) -> TypedSubscriber[Heartbeat]: ...
     @overload
     def subscriber(self, topic: Topic, *, node: str | None = None,
                    callback: Callable[[Any], None] | None = None, queue_size: int = 16,
-                   max_bytes: int = DEFAULT_MAX_BYTES) -> TypedSubscriber[Any]: ...
+                   max_bytes: int = DEFAULT_MAX_BYTES,
+                   wake: threading.Event | None = None) -> TypedSubscriber[Any]: ...
     def subscriber(self, topic: Topic, *, node: str | None = None,
                    callback: Callable[[Any], None] | None = None, queue_size: int = 16,
-                   max_bytes: int = DEFAULT_MAX_BYTES) -> TypedSubscriber[Any]:
-        """Subscribe to ``topic``; for per-node topics ``node`` defaults to ``"*"`` (all)."""
+                   max_bytes: int = DEFAULT_MAX_BYTES,
+                   wake: threading.Event | None = None) -> TypedSubscriber[Any]:
+        """Subscribe to ``topic``; for per-node topics ``node`` defaults to ``"*"`` (all).
+
+        wake: set whenever a message is queued (one event shared by several subscribers lets
+        a node wait for whichever topic comes first).
+        """
         if topic is Topic.HEALTH:
             raise ConfigError("HEALTH carries liveliness tokens; use hri.transport.health")
         if topic in PER_NODE_TOPICS and node is None:
@@ -468,7 +486,7 @@ class Node:
             self.verifier.require(sender)  # the key to check it, before any frame comes
         sub: TypedSubscriber[Any] = TypedSubscriber(
             self.session, key, topic, verifier=self.verifier, senders=senders,
-            callback=callback, queue_size=queue_size, max_bytes=max_bytes)
+            callback=callback, queue_size=queue_size, max_bytes=max_bytes, wake=wake)
         self._closables.append(sub)
         return sub
 

@@ -13,6 +13,7 @@ from __future__ import annotations
 import collections
 import dataclasses
 import math
+import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -210,17 +211,25 @@ class SafetyNode:
         self._sub_depth: TypedSubscriber[DepthCloud] | None = None
         self._sub_arm: TypedSubscriber[ArmState] | None = None
         self._pub_occ: TypedPublisher[Occupancy] | None = None
+        self._wake = threading.Event()
+        """Set when a skeleton set or a depth cloud is queued (what a depth cell waits on)."""
         if node is not None:
-            self._sub = node.subscriber(Topic.SKELETONS, queue_size=64)
+            self._sub = node.subscriber(Topic.SKELETONS, queue_size=64, wake=self._wake)
             self._pub_hb = node.publisher(Topic.HITBOXES)
             self._pub_map = node.publisher(Topic.SAFETY_MAP)
             if occupancy is not None:
-                self._sub_depth = node.subscriber(Topic.DEPTH, queue_size=16)
+                self._sub_depth = node.subscriber(Topic.DEPTH, queue_size=16, wake=self._wake)
                 self._sub_arm = node.subscriber(Topic.ARM_STATE, queue_size=256)
                 self._pub_occ = node.publisher(Topic.OCCUPANCY)
 
-    def process(self, skeletons: SkeletonSet) -> tuple[HitboxSet, SafetyMap | None]:
-        """Hitboxes of one set, plus the heat-map when it is due; publishes both."""
+    def process(self, skeletons: SkeletonSet, *, poll_depth: bool = False
+                ) -> tuple[HitboxSet, SafetyMap | None]:
+        """Hitboxes of one set, plus the heat-map when it is due; publishes both.
+
+        In a cell with depth the clouds whose frame's hitboxes are in are judged between the
+        two; poll_depth: take the clouds that came off the subscriber first (the live node;
+        lock-step replay hands them in with `sync_depth`).
+        """
         hb = self._hitboxes(skeletons)
         if self.occupancy is not None:
             self._recent.append(dataclasses.replace(hb, stamp_s=skeletons.stamp_s))
@@ -236,14 +245,17 @@ class SafetyNode:
                 self._pub_hb.publish(out)
         if self.on_processed is not None:
             self.on_processed(skeletons.stamp_s)
+        if self.occupancy is not None:  # the occupancy goes to the controller: before the map
+            if poll_depth:
+                self._poll_depth()
+            else:
+                self._flush_depth(force=False)
         # The heat-map (~15 ms of CPU) is for the recorder and tools, never on the path to the
         # controller: it is built after the hitboxes went out (built before, it held every
         # n-th set back by its build time: the safety stage's p99 in `hri bench e2e`).
         heat = self.heatmap(hb) if due else None
         if heat is not None and self._pub_map is not None:
             self._pub_map.publish(heat)
-        if self.occupancy is not None:
-            self._flush_depth(force=False)
         return msg, heat
 
     # -- depth -----------------------------------------------------------------------------------
@@ -379,12 +391,26 @@ class SafetyNode:
                 and (self._pub_occ is None or self._pub_occ.wait_matched(timeout_s)))
 
     def step(self, timeout_s: float) -> HitboxSet | None:
-        """Wait up to ``timeout_s`` for one skeleton set and process it."""
+        """Wait up to ``timeout_s`` for one skeleton set and process it.
+
+        A cell with depth wakes for a depth cloud too: its occupancy is judged as soon as the
+        cloud and its frame's hitboxes are in (or it waited ``depth_wait_s``), not when the
+        next skeleton set comes.
+        """
         if self._sub is None:
             return None
-        wait = timeout_s if self.occupancy is None else min(timeout_s, self.depth_wait_s)
-        msg = self._sub.recv(wait)
-        out = None if msg is None else self.process(msg)[0]
-        if self.occupancy is not None:
+        if self.occupancy is None:
+            msg = self._sub.recv(timeout_s)
+            return None if msg is None else self.process(msg)[0]
+        self._wake.clear()  # before looking: whatever is queued from now on sets it again
+        msg = self._sub.try_recv()
+        if msg is None:
             self._poll_depth()
+            wait = timeout_s
+            if self._pending:  # a cloud waiting for its hitboxes: not longer than depth_wait_s
+                wait = min(wait, self._pending[0][0] + self.depth_wait_s - self._clock())
+            self._wake.wait(max(wait, 0.0))
+            msg = self._sub.try_recv()
+        out = None if msg is None else self.process(msg, poll_depth=True)[0]
+        self._poll_depth()
         return out
