@@ -22,7 +22,9 @@ the depth path; ``depth.stages_ms`` breaks it down from the frame's skeletons pu
 depth_wait (until its cloud is published), depth_hop (zenoh hop + until the safety node takes
 the cloud), occupancy (its hitboxes + the occupancy stage), to_controller (hop + until the
 controller takes the occupancy into use), to_arm (decision + hop + the arm's period);
-``depth_stage_ms`` and ``occupancy_stage_ms`` are the two stages' own wall times.
+``depth_stage_ms`` and ``occupancy_stage_ms`` are the two stages' own wall times;
+``perception_ms`` the perception stage on the depth frames (the depth stage runs beside it)
+and on the others.
 
 Memory settings are the daemon's too: the perception process limits glibc's malloc arenas and
 trims its heap every ``live.TRIM_S`` (`hri.pipeline.memory`; done by `run_node` in the process
@@ -414,8 +416,16 @@ def _report(args: argparse.Namespace, marks: Marks, delivered: int, dropped: int
     if cfg.depth.enabled:
         occ = [marks["occupied"][s] - s for s in marks["applied"] if s in marks["occupied"]]
         o = summarize(np.asarray(occ) * 1e3)
+        pose: dict[str, list[float]] = {"depth_frames": [], "other_frames": []}
+        for s, t in marks["taken"].items():
+            if s in marks["perceived"]:
+                pose["depth_frames" if s in marks["depth_sent"] else "other_frames"].append(
+                    marks["perceived"][s] - t)
         depth = {"stamp_to_occupancy_ms": {"p50": o["p50"], "p99": o["p99"], "n": o["n"]},
                  "stages_ms": _depth_stages(marks),
+                 # the pose stage beside the depth stage (its frames) and alone (the others)
+                 "perception_ms": {k: {q: summarize(np.asarray(v) * 1e3)[q]
+                                       for q in ("p50", "p99", "n")} for k, v in pose.items()},
                  **{f"{k}_ms": {q: summarize(np.asarray(list(marks[k].values())) * 1e3)[q]
                                 for q in ("p50", "p99", "n")} for k in COSTS},
                  "pair": list(cfg.depth.views), "scale": cfg.depth.scale,
