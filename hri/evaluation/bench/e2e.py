@@ -142,14 +142,14 @@ def _attach(built: Any, marks: Marks, measuring: Any) -> None:
                 marks[kind][stamp] = clock.now()
         return record
 
-    def timed(kind: str, call: Any, stamp_of: Any) -> Any:
-        def run(arg: Any) -> Any:
+    def timed(kind: str, call: Any) -> Any:
+        def run(cloud: Any) -> Any:
             t0 = time.perf_counter()
             try:
-                return call(arg)
+                return call(cloud)
             finally:
                 if measuring.is_set():
-                    marks[kind][stamp_of(arg)] = time.perf_counter() - t0
+                    marks[kind][cloud.stamp_s] = time.perf_counter() - t0
         return run
 
     node = built.node
@@ -157,17 +157,19 @@ def _attach(built: Any, marks: Marks, measuring: Any) -> None:
         node.on_taken = mark("taken")
         node.on_published = mark("perceived")
         node.on_depth_published = mark("depth_sent")
-        if node.depth is not None:
-            node._compute_depth = timed("depth_stage", node._compute_depth,
-                                        lambda item: item.frame.stamp_s)
+
+        def depth_cost(item: Any, result: Any) -> None:
+            if measuring.is_set() and result.depth is not None:
+                marks["depth_stage"][item.frame.stamp_s] = (result.depth.sgbm_s
+                                                            + result.depth.points_s)
+        node.observers.append(depth_cost)
     elif built.name == "safety":
         node.on_processed = mark("safety")
         if node.occupancy is not None:
             occupied = mark("occupied")
             node.on_occupancy = lambda res: occupied(res.hitboxes.stamp_s)
             node.on_depth_taken = mark("depth_taken")
-            node.process_depth = timed("occupancy_stage", node.process_depth,
-                                       lambda cloud: cloud.stamp_s)
+            node.process_depth = timed("occupancy_stage", node.process_depth)
     elif built.name == "controller":
         node.on_release = mark("released")
         node.on_depth_release = mark("depth_released")
