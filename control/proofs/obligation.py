@@ -220,8 +220,11 @@ def make_solver(kind: SolverKind, timeout_ms: int | None, rlimit: int | None = N
     timeout's is not (None: no such limit).
     """
     if kind == "nlsat":
-        # Quantifier-free nonlinear real arithmetic: nlsat decides it.
-        solver = z3.SolverFor("QF_NRA")
+        # Quantifier-free nonlinear real arithmetic: nlsat decides it, alone. Z3's QF_NRA
+        # strategy (SolverFor) moves on to other tactics after wall-clock budgets of seconds,
+        # so its path, time and verdict depended on the machine's load; simplifying first
+        # makes the steps nlsat takes the same from one check to the next.
+        solver = z3.Then("simplify", "propagate-values", "qfnra-nlsat").solver()
     elif kind == "smt":
         solver = z3.Then("simplify", "solve-eqs", "smt").solver()
     else:
