@@ -1,4 +1,5 @@
-"""MoveNet Thunder on real Pose2Sim crops: backends agree, keypoints match OpenPose's, borders."""
+"""MoveNet Thunder on real Pose2Sim crops: backends and the INT8 model agree, keypoints match
+OpenPose's, borders."""
 
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ from hri.core.errors import InputDataError
 from hri.core.skeleton import CocoPart
 from perception.pose.movenet import (
     COCO18_OF_MOVENET,
+    MOVENET_INT8_PATHS,
     CropParams,
     KeypointNet,
     MoveNetOnnx,
@@ -72,6 +74,11 @@ def ov_bf16() -> MoveNetOpenVino:
     return MoveNetOpenVino("thunder", threads=2, precision="bf16")
 
 
+@pytest.fixture(scope="module")
+def ov_int8() -> MoveNetOpenVino:
+    return MoveNetOpenVino("thunder", threads=2, precision="int8")
+
+
 def test_there_are_people_to_test_on() -> None:
     assert len(crops()) >= 4
 
@@ -90,6 +97,67 @@ def test_backends_agree_on_real_crops(name: str, person: int, onnx_net: MoveNetO
     moved_px = np.hypot(*(bf16[:, :2] - ref[:, :2]).T) * onnx_net.input_size
     assert moved_px.max() <= 8.0, (name, person, moved_px.round(1))
     assert np.abs(bf16[:, 2] - ref[:, 2]).max() <= 0.35
+
+
+@pytest.mark.parametrize(("name", "person"), crops())
+def test_int8_model_agrees_with_f32_on_real_crops(name: str, person: int, onnx_net: MoveNetOnnx,
+                                                  ov_int8: MoveNetOpenVino) -> None:
+    x = rgb_crop(name, person, onnx_net.input_size)
+    ref = onnx_net.infer(x)
+    out = ov_int8.infer(x)
+    moved_px = np.hypot(*(out[:, :2] - ref[:, :2]).T) * onnx_net.input_size
+    # measured on these crops: at most 5.2 px of the 256 px crop, median 1.1-1.5 px, scores
+    # at most 0.29 apart (bf16: 5.6 px, 0.4-0.6 px, 0.20)
+    assert moved_px.max() <= 8.0, (name, person, moved_px.round(1))
+    assert np.median(moved_px) <= 2.0, (name, person, moved_px.round(1))
+    assert np.abs(out[:, 2] - ref[:, 2]).max() <= 0.35
+
+
+def test_int8_keypoints_match_openposes_as_f32_does(onnx_net: MoveNetOnnx,
+                                                    ov_int8: MoveNetOpenVino) -> None:
+    medians = {}
+    for label, net in (("f32", onnx_net), ("int8", ov_int8)):
+        errors = []
+        for name, person in crops():
+            ref = people(name)[person]
+            pose = TopDownEstimator(net).estimate(load(name), box(ref))
+            assert pose is not None
+            errors += [float(np.linalg.norm(pose.keypoints_px[k] - xy))
+                       for k, xy in ref.items() if pose.found[k]]
+        medians[label] = float(np.median(errors))
+    assert medians["int8"] <= medians["f32"] + 1.0, medians
+
+
+def test_int8_model_quantises_every_convolution_and_none_of_the_decoding() -> None:
+    import openvino as ov
+
+    ops = ov.Core().read_model(str(MOVENET_INT8_PATHS["thunder"])).get_ordered_ops()
+    convs = [op for op in ops if op.get_type_name() in ("Convolution", "GroupConvolution")]
+    conv_names = {conv.get_friendly_name() for conv in convs}
+    assert len(convs) == 74
+    for conv in convs:  # weights: int8 constant -> Convert -> Multiply (the scales)
+        scale = conv.input_value(1).get_node()
+        const = scale.input_value(0).get_node().input_value(0).get_node()
+        assert scale.get_type_name() == "Multiply", conv.get_friendly_name()
+        assert const.get_output_element_type(0) == ov.Type.i8, conv.get_friendly_name()
+    reaches_conv: set[str] = set()
+    for op in reversed(ops):
+        users = [t.get_node() for out in op.outputs() for t in out.get_target_inputs()]
+        if any(u.get_friendly_name() in conv_names | reaches_conv for u in users):
+            reaches_conv.add(op.get_friendly_name())
+    quantizers = [op for op in ops if op.get_type_name() == "FakeQuantize"]
+    assert quantizers and all(q.get_friendly_name() in reaches_conv for q in quantizers)
+
+
+def test_int8_runs_on_openvino_only(ov_int8: MoveNetOpenVino) -> None:
+    assert ov_int8.precision_used == "int8"
+    assert ov_int8.model_path == MOVENET_INT8_PATHS["thunder"]
+    with pytest.raises(InputDataError, match="'int8' runs on the 'openvino' backend only"):
+        make_keypoint_net("onnx", precision="int8")
+    with pytest.raises(InputDataError, match="accepted: 'f32', 'bf16', 'int8'"):
+        make_keypoint_net("openvino", precision="int4")  # type: ignore[arg-type]
+    with pytest.raises(InputDataError, match="build_movenet_int8.py"):
+        MoveNetOpenVino(Path("/nonexistent/movenet_int8.xml"), precision="int8")
 
 
 def test_bf16_is_used_where_the_cpu_has_it(ov_bf16: MoveNetOpenVino) -> None:
@@ -225,10 +293,12 @@ def test_subclasses_share_the_checks() -> None:
         Broken().infer(np.zeros((8, 8, 3), np.uint8))
 
 
-def test_shipped_model_is_the_one_provenance_records() -> None:
+@pytest.mark.parametrize("path", [movenet_path("thunder"), movenet_path("thunder", int8=True),
+                                  movenet_path("thunder", int8=True).with_suffix(".bin")],
+                         ids=lambda p: p.name)
+def test_shipped_model_is_the_one_provenance_records(path: Path) -> None:
     import hashlib
 
-    path = movenet_path("thunder")
     row = next(line for line in (path.parent / "PROVENANCE.md").read_text().splitlines()
                if line.startswith(f"| `{path.name}`"))
     assert hashlib.sha256(path.read_bytes()).hexdigest() in row

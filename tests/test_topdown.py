@@ -11,7 +11,7 @@ import pytest
 from hri.core.errors import InputDataError
 from hri.core.messages import KEYPOINT_NAMES
 from perception.association import Group
-from perception.builder import RunOptions, make_estimators, make_top_down
+from perception.builder import RunOptions, config_json, make_estimators, make_top_down
 from perception.people import PROFILES, PeopleConfig, PeoplePipeline, PeopleResult
 from perception.pose.movenet import KeypointNet, MoveNetOnnx, TopDownEstimator
 from perception.recording import TRC_TO_COCO18, RigFrame, open_recording
@@ -137,6 +137,20 @@ def test_movenet_keypoints_need_their_crop_networks() -> None:
         PeoplePipeline(rec.rig, make_estimators(opts), MOVENET)
     with pytest.raises(InputDataError, match="accepted: 'openpose', 'movenet'"):
         PeopleConfig(keypoints="heatmaps")  # type: ignore[arg-type]
+
+
+def test_the_crop_precision_is_the_runs_unless_set() -> None:
+    default = RunOptions(workers=1, config=MOVENET)
+    assert default.keypoint_precision == default.precision
+    assert make_top_down(replace(default, precision="f32"))[0].net.precision_used == "f32"
+    int8 = replace(default, crop_precision="int8")
+    assert [t.net.precision_used for t in make_top_down(int8)] == ["int8"]
+    assert config_json(int8)["crop_precision"] == "int8"
+    assert config_json(int8)["precision"] == default.precision  # the finder's stays
+    with pytest.raises(InputDataError, match="'int8' runs on the 'openvino' backend only"):
+        make_top_down(replace(int8, backend="onnx"))
+    with pytest.raises(InputDataError, match="crop_precision 'int4'; accepted: 'f32', 'bf16'"):
+        RunOptions(crop_precision="int4")  # type: ignore[arg-type]
 
 
 def _track(track_id: int, pts: list[tuple[float, float]] | None) -> BoxTrack:

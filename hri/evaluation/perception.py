@@ -27,6 +27,7 @@ from perception.builder import RunOptions, config_json, make_estimators, make_to
 from perception.motion import MotionParams, flow_velocity
 from perception.people import PROFILES, SCHEDULES, STAGES, PeoplePipeline
 from perception.pose.backend import BACKENDS, PRECISIONS
+from perception.pose.movenet import CROP_PRECISIONS
 from perception.recording import TRC_TO_COCO18, Recording, RigFrame, open_recording
 
 EVAL_JOINTS: tuple[str, ...] = (
@@ -315,6 +316,9 @@ def add_pipeline_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--backend", choices=BACKENDS, default=r.backend)
     parser.add_argument("--precision", choices=PRECISIONS, default=r.precision,
                         help="OpenVINO inference precision (bf16 where the CPU has it)")
+    parser.add_argument("--crop-precision", choices=CROP_PRECISIONS, default=None,
+                        help="the MoveNet crop network's precision when it differs from "
+                             "--precision (int8: the INT8 model, OpenVINO only)")
     parser.add_argument("--threads", type=int, default=r.threads,
                         help="network threads per worker (default 1)")
     parser.add_argument("--workers", type=int, default=2,
@@ -353,7 +357,8 @@ def options_from_args(args: argparse.Namespace) -> RunOptions:
     elif args.motion and base.motion is None:
         changes["motion"] = MotionParams()
     return RunOptions(backend=args.backend, precision=args.precision, threads=args.threads,
-                      workers=args.workers, config=replace(base, **changes))
+                      workers=args.workers, config=replace(base, **changes),
+                      crop_precision=args.crop_precision)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

@@ -3,7 +3,8 @@
 Runs on the real Pose2Sim frames in tests/data/pose2sim (BSD-3). Network times are per call
 with the chosen intra-op threads; grouping is timed on the network output of the same frames.
 MoveNet Thunder (the top-down keypoint network) is timed per 256x256 crop of each person
-OpenPose found there, alone and with its crop and mapping (`TopDownEstimator`).
+OpenPose found there (ONNX Runtime; OpenVINO f32, bf16 and the INT8 model, each with its
+agreement with f32), alone and with its crop and mapping (`TopDownEstimator`).
 """
 
 from __future__ import annotations
@@ -203,20 +204,40 @@ def _movenet_report(args: argparse.Namespace) -> dict[str, Any]:
     nets: dict[str, Any] = {"onnx": MoveNetOnnx("thunder", threads=args.threads)}
     if not args.no_openvino:
         nets.update({f"openvino_{p}": MoveNetOpenVino("thunder", threads=args.threads,
-                                                      precision=p) for p in ("f32", "bf16")})
+                                                      precision=p)
+                     for p in ("f32", "bf16", "int8")})
     size = nets["onnx"].input_size
     crops = [cv2.cvtColor(SquareCrop.around(b).cut(img, size), cv2.COLOR_BGR2RGB)
              for img, b in boxes]
     report: dict[str, Any] = {"model": "thunder", "input_px": size, "crops": len(crops),
                               "threads": args.threads}
+    # agreement with ONNX Runtime f32 on the same crops: the largest keypoint shift [px of
+    # the crop] among keypoints f32 scores >= 0.3 (the pipeline's threshold), the largest
+    # score difference
+    ref = [nets["onnx"].infer(c) for c in crops]
     for key, net in nets.items():
-        wall: list[float] = []
-        cpu: list[float] = []
-        for _ in range(max(1, args.repeats // len(crops))):
-            for crop in crops:
-                wall.extend(_time_calls(net.infer, crop, 1, cpu))
-        report[f"{key}_ms"] = summarize(wall, 1e3)
-        report[f"{key}_cpu_ms"] = summarize(cpu, 1e3)
+        if key != "onnx":
+            out = [net.infer(c) for c in crops]
+            shift = [float(np.hypot(*((o[:, :2] - r[:, :2]) * size).T)[r[:, 2] >= 0.3].max(
+                initial=0.0)) for o, r in zip(out, ref, strict=True)]
+            report[f"{key}_vs_f32"] = {
+                "max_shift_px": max(shift),
+                "max_score_diff": max(float(np.abs(o[:, 2] - r[:, 2]).max())
+                                      for o, r in zip(out, ref, strict=True))}
+    # the nets take turns crop by crop, so a load that comes and goes hits them alike
+    wall: dict[str, list[float]] = {key: [] for key in nets}
+    cpu: dict[str, list[float]] = {key: [] for key in nets}
+    for _ in range(max(1, args.repeats // len(crops))):
+        for crop in crops:
+            for key, net in nets.items():
+                c0 = time.process_time()
+                t0 = time.perf_counter()
+                net.infer(crop)
+                wall[key].append(time.perf_counter() - t0)
+                cpu[key].append(time.process_time() - c0)
+    for key, net in nets.items():
+        report[f"{key}_ms"] = summarize(wall[key], 1e3)
+        report[f"{key}_cpu_ms"] = summarize(cpu[key], 1e3)
         report[f"{key}_used"] = net.precision_used
     best = nets.get("openvino_bf16", nets["onnx"])
     estimator = TopDownEstimator(best)
