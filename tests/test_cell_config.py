@@ -26,6 +26,23 @@ def test_sample_cell_toml_is_valid_and_matches_the_demo_defaults() -> None:
     assert cfg.clock == d.clock
 
 
+def test_the_crop_precision_reaches_the_perception_stage() -> None:
+    from typing import get_args
+
+    from hri.pipeline.config import CropPrecision
+    from hri.pipeline.nodes.perception import run_options
+    from perception.pose.movenet import CROP_PRECISIONS
+
+    assert set(get_args(CropPrecision)) == set(CROP_PRECISIONS)
+    unset = from_mapping({}).perception
+    assert unset.crop_precision is None
+    assert run_options(unset).keypoint_precision == run_options(unset).precision
+    int8 = from_mapping({"perception": {"crop_precision": "int8"}}).perception
+    assert int8.crop_precision == "int8"
+    assert run_options(int8).keypoint_precision == "int8"
+    assert run_options(int8).precision == run_options(unset).precision
+
+
 def test_the_safe_limits_themselves_are_accepted() -> None:
     from hri.pipeline import config as c
 
@@ -55,6 +72,8 @@ def test_the_safe_limits_themselves_are_accepted() -> None:
                                            "multiple of 8 px"),
     ({"perception": {"every": 0}}, "[perception].every is 0; accepted range is [1, 1000]"),
     ({"perception": {"views": ["cam01"]}}, "triangulation needs at least min_views = 2"),
+    ({"perception": {"crop_precision": "int4"}}, "[perception].crop_precision is 'int4'; "
+                                                 "accepted: 'f32', 'bf16', 'int8'"),
     ({"perception": {"kalman_accel_std": 0}}, "[perception].kalman_accel_std is 0.0; it must "
                                               "be > 0.0"),
     ({"perception": {"kalman_max_age_gaps": 0.5}}, "[perception].kalman_max_age_gaps is 0.5; "

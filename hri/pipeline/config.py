@@ -42,6 +42,8 @@ Schedule = Literal["alternate", "all"]
 """`perception.people.SCHEDULES` (not imported: the config must load without perception)."""
 KeypointSource = Literal["movenet", "openpose"]
 """`perception.people.KEYPOINT_SOURCES` (not imported, as `Schedule`)."""
+CropPrecision = Literal["f32", "bf16", "int8"]
+"""`perception.pose.movenet.CROP_PRECISIONS` (not imported, as `Schedule`)."""
 NodeName = Literal["perception", "safety", "controller", "simulation", "recorder", "ros2"]
 TaskKind = Literal["blocks", "waypoints"]
 NODE_NAMES: tuple[NodeName, ...] = get_args(NodeName)
@@ -228,6 +230,8 @@ class PerceptionConfig:
     crop of each tracked person through MoveNet Thunder (the default operating point,
     `perception.people.PeopleConfig()`), ``openpose`` — the OpenPose-style network itself
     (the previous operating point, `perception.people.PROFILES["openpose"]`).
+    crop_precision: the MoveNet crop network's precision when it differs from the pose
+    network's (``int8``: the INT8 model, `perception.pose.movenet`); unset: the same.
 
     The defaults are the demo cell's (``configs/cell.toml``: 4 views at 10 Hz on quarter-size
     frames); what the cell does not set comes from the tracking stage's own defaults
@@ -246,6 +250,7 @@ class PerceptionConfig:
     kalman_max_age_gaps: float = 5.0
     schedule: Schedule = "all"
     keypoints: KeypointSource = "movenet"
+    crop_precision: CropPrecision | None = None
 
 
 @dataclass(frozen=True)
@@ -565,7 +570,7 @@ def _perception(t: Mapping[str, Any]) -> PerceptionConfig:
     w = "[perception]"
     _unknown(t, {"detector", "views", "every", "network_every", "input_width", "input_height",
                  "threads", "min_views", "kalman_accel_std", "kalman_max_age_gaps",
-                 "schedule", "keypoints"}, w)
+                 "schedule", "keypoints", "crop_precision"}, w)
     d = PerceptionConfig()
     size = []
     for key, default in (("input_width", d.input_width), ("input_height", d.input_height)):
@@ -590,7 +595,9 @@ def _perception(t: Mapping[str, Any]) -> PerceptionConfig:
         kalman_max_age_gaps=_number(t, "kalman_max_age_gaps", w, d.kalman_max_age_gaps,
                                     low=1.0, high=20.0),
         schedule=_choice(t, "schedule", w, d.schedule, get_args(Schedule)),
-        keypoints=_choice(t, "keypoints", w, d.keypoints, get_args(KeypointSource)))
+        keypoints=_choice(t, "keypoints", w, d.keypoints, get_args(KeypointSource)),
+        crop_precision=None if "crop_precision" not in t else _choice(
+            t, "crop_precision", w, "bf16", get_args(CropPrecision)))
 
 
 def _safety(t: Mapping[str, Any], base: Path) -> SafetyConfig:

@@ -77,6 +77,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--network-every", type=int, default=1,
                         help="the network on every n-th perceived frame, the image motion "
                              "carrying the others (default 1; the demo cell runs 6 at 60 Hz)")
+    parser.add_argument("--crop-precision", choices=("f32", "bf16", "int8"), default=None,
+                        help="the MoveNet crop network's precision (default: the cell's)")
     parser.add_argument("--warmup-s", type=float, default=2.0,
                         help="run time before measuring (network and caches warm up)")
     parser.add_argument("--depth", action="store_true",
@@ -113,6 +115,8 @@ def bench_config(args: argparse.Namespace) -> Any:
         perc = replace(perc, threads=args.threads)
     if args.keypoints is not None:
         perc = replace(perc, keypoints=args.keypoints)
+    if getattr(args, "crop_precision", None) is not None:
+        perc = replace(perc, crop_precision=args.crop_precision)
     if cfg.depth.enabled:  # depth at DEPTH_RATE_HZ whatever the pose stage's rate
         cfg = replace(cfg, depth=replace(cfg.depth, every=max(
             1, round(args.rate_hz / DEPTH_RATE_HZ))))
@@ -452,7 +456,7 @@ def _report(args: argparse.Namespace, marks: Marks, delivered: int, dropped: int
         "load_average_1min": os.getloadavg()[0], "cpu_count": os.cpu_count(),
         "mode": args.mode, "input_hz": input_hz, "views": list(cfg.perception.views),
         "detector": args.detector, "threads_per_worker": cfg.perception.threads,
-        "keypoints": cfg.perception.keypoints,
+        "keypoints": cfg.perception.keypoints, "crop_precision": cfg.perception.crop_precision,
         "control_period_ms": T * 1e3, "arm_phase": arm_phase, "target_p99_ms": 100.0,
         "met": bool(lat["p99"] <= 100.0),
     }

@@ -177,12 +177,13 @@ def run_options(cfg: PerceptionConfig, frame_gap_s: float | None = None,
 
     Backend, precision, workers and every tracking default come from `hri.evaluation.perception`
     (what `hri bench perception` and `hri eval perception` measure); the cell sets the network
-    input, the threads per worker and, at a decimated rate (``frame_gap_s`` [s] between the
-    frames perception sees), how long tracks and keypoints outlive a gap. Frames arrive at
-    the source's scale already, so they are not resampled again (``image_height`` 0); the cell
-    also sets the network schedule and the keypoint source (``openpose`` starts from the
-    previous operating point, `perception.people.PROFILES["openpose"]`) and how often the
-    network runs (``network_every``; ages are counted in network periods).
+    input, the threads per worker, the crop network's precision and, at a decimated rate
+    (``frame_gap_s`` [s] between the frames perception sees), how long tracks and keypoints
+    outlive a gap. Frames arrive at the source's scale already, so they are not resampled
+    again (``image_height`` 0); the cell also sets the network schedule and the keypoint
+    source (``openpose`` starts from the previous operating point,
+    `perception.people.PROFILES["openpose"]`) and how often the network runs
+    (``network_every``; ages are counted in network periods).
 
     Workers: at least one per view (``n_views``). The tracking stage hands a frame's network
     passes (at most one per view) to its estimators in turn; with fewer estimators than passes
@@ -218,7 +219,8 @@ def run_options(cfg: PerceptionConfig, frame_gap_s: float | None = None,
         # contradicts restarts from it at once rather than after three passes (the demo
         # cell's wrists: p95 273 / 481 mm after three, 76 / 167 mm at once)
         people = replace(people, kalman=replace(people.kalman, restart_after=1))
-    return replace(base, threads=cfg.threads, workers=max(base.workers, n_views), config=people)
+    return replace(base, threads=cfg.threads, workers=max(base.workers, n_views), config=people,
+                   crop_precision=cfg.crop_precision)
 
 
 def make_detector(cfg: PerceptionConfig, recording: Recording | None,
