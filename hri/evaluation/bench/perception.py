@@ -134,6 +134,7 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
         # the same dict as `hri eval perception` reports: one configuration, both figures
         "config": config_json(options),
         "precision_used": precision_used(estimators[0].backend),
+        "crop_precision_used": top_down[0].net.precision_used if top_down else None,
         "depth_stage": depth,
         "targets": {"skeleton_rate_hz": TARGET_RATE_HZ, "latency_p99_ms": TARGET_P99_MS,
                     "met": bool(rate >= TARGET_RATE_HZ and lat["p99"] <= TARGET_P99_MS)},
