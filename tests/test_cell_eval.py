@@ -79,6 +79,11 @@ def test_a_profile_measured_for_other_perception_settings_is_reported() -> None:
     fast = dataclasses.replace(base, safety=dataclasses.replace(base.safety,
                                                                 profile=DEFAULT_PROFILE))
     assert profile_mismatch(fast) is not None
+    # the INT8 crop network is noisier than the bf16 one the demo profile was measured with
+    int8 = dataclasses.replace(base, perception=dataclasses.replace(
+        base.perception, crop_precision="int8"))
+    msg = profile_mismatch(int8)
+    assert msg is not None and "int8" in msg and "crop_precision" in msg
 
 
 def test_the_safety_node_calibrates_with_the_cells_profile(tmp_path: Path) -> None:

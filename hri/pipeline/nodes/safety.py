@@ -83,9 +83,10 @@ def profile_mismatch(cfg: CellConfig) -> str | None:
     """Say why the cell's perception profile was not measured for its perception, or None.
 
     Compares the views and the ``people_config_sha256`` the profile's eval recorded with the
-    cell's views and the digest of the tracking stage its perception node builds
-    (`nodes.perception.run_options`). None too when the cell does not calibrate with a
-    profile or its detector is not the tracking stage (nothing to compare). Not compared:
+    cell's views, the digest of the tracking stage its perception node builds
+    (`nodes.perception.run_options`) and the crop network's precision. None too when the cell
+    does not calibrate with a profile or its detector is not the tracking stage (nothing to
+    compare). Not compared:
     ``[source].image_scale`` (the profile does not record it).
     """
     if cfg.safety.uncertainty != "profile" or cfg.perception.detector != "people":
@@ -114,9 +115,18 @@ def profile_mismatch(cfg: CellConfig) -> str | None:
                 + _REMEASURE)
     options = run_options(cfg.perception, frame_gap_s=cfg.perception.every / fps)
     mine = people_config_digest(options.config)
-    theirs = (profile.provenance.get("eval_config") or {}).get("people_config_sha256")
+    measured = profile.provenance.get("eval_config") or {}
+    theirs = measured.get("people_config_sha256")
     if theirs == mine:
-        return None
+        if options.config.keypoints != "movenet":
+            return None
+        # Profiles from before the INT8 crop network record only the networks' precision.
+        crops = measured.get("crop_precision", measured.get("precision"))
+        if crops is None or crops == options.keypoint_precision:
+            return None
+        return (f"perception profile {cfg.safety.profile} was measured with the crop network "
+                f"at {crops}, this cell runs it at {options.keypoint_precision} "
+                "([perception].crop_precision)" + _REMEASURE)
     return (f"perception profile {cfg.safety.profile} was measured for another perception "
             f"configuration (people_config_sha256 {str(theirs)[:12]}…, this cell "
             f"{mine[:12]}…)" + _REMEASURE)
