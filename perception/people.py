@@ -375,6 +375,19 @@ def fill_from_depth(tri: Triangulated | None, cam: CameraModel, obs: Observation
                    confidence=np.where(ok, obs.confidence, tri.confidence))
 
 
+def _view_observations(tracker: ViewTracker, flows: Mapping[int, KeypointFlow] | None,
+                       flow_moved: set[int]) -> list[Observation]:
+    """One view's observations: its tracks' keypoints, those KCF carried moved by the flow.
+
+    flows: this frame's flow of the view's tracks (None without the motion stage);
+    flow_moved: the tracks whose boxes the flow itself moved (their keypoints are already).
+    """
+    if flows is not None:  # KCF's box shift, then the keypoints the flow followed
+        carry_keypoints([t for t in tracker.tracks if not t.fresh
+                         and t.track_id not in flow_moved], flows)
+    return [Observation(t.keypoints_px, t.confidence) for t in tracker.tracks]
+
+
 class PeoplePipeline:
     """Stateful per-frame pipeline over one rig; call `step(frame)` in frame order.
 
@@ -567,12 +580,8 @@ class PeoplePipeline:
                 # KCF carries the tracks the network missed (occlusion) to this image
                 self._counters["kcf_updates"] += tr.predict(img, stale_only=True)
             stages["tracking"] += 1e3 * (self._clock() - t1)
-            if name in flows:  # KCF's box shift, then the keypoints the flow followed
-                carry_keypoints([t for t in tr.tracks if not t.fresh
-                                 and t.track_id not in flow_moved.get(name, set())],
-                                flows[name])
-            observations.append([Observation(t.keypoints_px, t.confidence)
-                                 for t in tr.tracks])
+            observations.append(_view_observations(tr, flows.get(name),
+                                                   flow_moved.get(name, set())))
         return observations, network_views
 
     def _top_down_observations(self, images: Mapping[str, NDArray[np.uint8]], k: int,
@@ -648,11 +657,7 @@ class PeoplePipeline:
                 stale = {t.track_id for t in tr.tracks if not t.fresh} - moved[name]
             self._counters["kcf_updates"] += tr.carry(img, stale)
             stages["tracking"] += 1e3 * (self._clock() - t1)
-            if name in flows:  # KCF's box shift, then the keypoints the flow followed
-                carry_keypoints([t for t in tr.tracks if not t.fresh
-                                 and t.track_id not in flow_moved[name]], flows[name])
-            observations.append([Observation(t.keypoints_px, t.confidence)
-                                 for t in tr.tracks])
+            observations.append(_view_observations(tr, flows.get(name), flow_moved[name]))
         return observations, [name for name, _ in pose_jobs]
 
     def _run_jobs(self, images: Mapping[str, NDArray[np.uint8]],

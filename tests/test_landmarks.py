@@ -67,7 +67,7 @@ def test_roi_from_box_is_an_upright_square_around_the_box() -> None:
 
 
 @pytest.mark.parametrize(("box", "message"), [
-    ((0.0, 0.0, -5.0, 10.0), "is empty"),
+    ((0.0, 0.0, -5.0, 10.0), "is inverted"),
     ((0.0, float("nan"), 5.0, 10.0), "4 finite numbers"),
     ((3.0, 3.0, 3.0, 3.0), "is empty"),
 ])

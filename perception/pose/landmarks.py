@@ -33,6 +33,7 @@ from numpy.typing import NDArray
 from hri.core.errors import InputDataError, choices
 from perception.pose.backend import WEIGHTS_DIR, Precision, check_image, compile_cpu_model
 from perception.pose.skeleton import N_PARTS, CocoPart
+from perception.pose.types import check_box
 
 FloatArray = NDArray[np.float64]
 
@@ -84,12 +85,10 @@ class LandmarkRoi:
     def from_box(cls, box_xyxy: tuple[float, float, float, float],
                  scale: float = ROI_SCALE) -> LandmarkRoi:
         """Upright square around a person's (x0, y0, x1, y1) keypoint box, scale x its long side."""
-        if len(box_xyxy) != 4 or not all(np.isfinite(v) for v in box_xyxy):
-            raise InputDataError(f"box {box_xyxy!r} must be 4 finite numbers (x0, y0, x1, y1) px")
-        x0, y0, x1, y1 = (float(v) for v in box_xyxy)
-        if x1 < x0 or y1 < y0 or max(x1 - x0, y1 - y0) <= 0:
-            raise InputDataError(f"box {box_xyxy!r} is empty; expected x0 <= x1, y0 <= y1 and "
-                                 "a positive width or height")
+        x0, y0, x1, y1 = check_box(box_xyxy)
+        if max(x1 - x0, y1 - y0) <= 0:
+            raise InputDataError(f"box {box_xyxy!r} is empty; expected a positive width or "
+                                 "height")
         if not scale > 0:
             raise InputDataError(f"ROI scale {scale}; accepted: > 0")
         return cls(((x0 + x1) / 2, (y0 + y1) / 2), scale * max(x1 - x0, y1 - y0, 1.0))

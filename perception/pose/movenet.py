@@ -30,7 +30,7 @@ from perception.pose.backend import (
     compile_cpu_model,
     cpu_session,
 )
-from perception.pose.types import Pose2D
+from perception.pose.types import Pose2D, check_box
 
 FloatArray = NDArray[np.float64]
 MoveNetVariant = Literal["thunder"]
@@ -75,11 +75,7 @@ class SquareCrop:
     def around(cls, box_xyxy: tuple[float, float, float, float],
                scale: float = CROP_SCALE) -> SquareCrop:
         """Return the square centred on an (x0, y0, x1, y1) box, side scale x its long side."""
-        if len(box_xyxy) != 4 or not all(np.isfinite(v) for v in box_xyxy):
-            raise InputDataError(f"box {box_xyxy!r} must be 4 finite numbers (x0, y0, x1, y1) px")
-        x0, y0, x1, y1 = (float(v) for v in box_xyxy)
-        if x1 < x0 or y1 < y0:
-            raise InputDataError(f"box {box_xyxy!r} is inverted; expected x0 <= x1 and y0 <= y1")
+        x0, y0, x1, y1 = check_box(box_xyxy)
         if not (np.isfinite(scale) and scale > 0):
             raise InputDataError(f"crop scale {scale}; accepted: > 0")
         side = max(2, round(scale * max(x1 - x0, y1 - y0)))

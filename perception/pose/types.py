@@ -18,6 +18,19 @@ def _frozen_array(value: np.ndarray, shape: tuple[int, ...], what: str) -> np.nd
     return arr
 
 
+def check_box(box_xyxy: tuple[float, float, float, float]) -> tuple[float, float, float, float]:
+    """Return a person's (x0, y0, x1, y1) box [px] as floats (the crop and ROI builders' check).
+
+    InputDataError unless 4 finite numbers with x0 <= x1 and y0 <= y1.
+    """
+    if len(box_xyxy) != 4 or not all(np.isfinite(v) for v in box_xyxy):
+        raise InputDataError(f"box {box_xyxy!r} must be 4 finite numbers (x0, y0, x1, y1) px")
+    x0, y0, x1, y1 = (float(v) for v in box_xyxy)
+    if x1 < x0 or y1 < y0:
+        raise InputDataError(f"box {box_xyxy!r} is inverted; expected x0 <= x1 and y0 <= y1")
+    return x0, y0, x1, y1
+
+
 @dataclass(frozen=True)
 class Pose2D:
     """One person in one image.
