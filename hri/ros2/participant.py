@@ -39,7 +39,7 @@ from hri.ros2.graph import (
 from hri.ros2.idl import get_type, type_hash
 from hri.transport.codec import SequenceFilter
 from hri.transport.config import TransportConfig
-from hri.transport.session import TransportError, undeclare
+from hri.transport.session import TransportError, undeclare, watch_matching
 
 log = logging.getLogger("hri.ros2")
 
@@ -79,16 +79,8 @@ class RosPublisher:
         # keep-last: never block the bridge behind a slow ROS subscriber
         self._pub = session.declare_publisher(
             key, congestion_control=zenoh.CongestionControl.DROP, reliability=reliability)
-        self._listener = self._pub.declare_matching_listener(self._on_matching)
-        if self._pub.matching_status.matching:  # type: ignore[attr-defined]
-            self._matched.set()
+        self._listener = watch_matching(self._pub, self._matched)
         self._token = session.liveliness().declare_token(token)
-
-    def _on_matching(self, status: zenoh.MatchingStatus) -> None:
-        if status.matching:
-            self._matched.set()
-        else:
-            self._matched.clear()
 
     @property
     def sent(self) -> int:

@@ -82,6 +82,23 @@ def undeclare(entity: Any) -> None:
     entity.undeclare()
 
 
+def watch_matching(publisher: zenoh.Publisher, matched: threading.Event) -> Any:
+    """Keep matched set while publisher has a matching subscriber; returns the listener.
+
+    Set at once when a subscriber already matches (the listener reports changes only).
+    """
+    def on_matching(status: zenoh.MatchingStatus) -> None:
+        if status.matching:
+            matched.set()
+        else:
+            matched.clear()
+
+    listener = publisher.declare_matching_listener(on_matching)
+    if publisher.matching_status.matching:  # type: ignore[attr-defined]
+        matched.set()
+    return listener
+
+
 class TransportError(HriError):
     """The zenoh session could not be opened, or a peer was not reached before a deadline."""
 
@@ -135,15 +152,7 @@ class TypedPublisher(Generic[M]):
         self._pub = session.declare_publisher(
             key, congestion_control=zenoh.CongestionControl.DROP,
             priority=_PRIORITY[topic], express=True)
-        self._listener = self._pub.declare_matching_listener(self._on_matching)
-        if self._pub.matching_status.matching:  # type: ignore[attr-defined]
-            self._matched.set()
-
-    def _on_matching(self, status: zenoh.MatchingStatus) -> None:
-        if status.matching:
-            self._matched.set()
-        else:
-            self._matched.clear()
+        self._listener = watch_matching(self._pub, self._matched)
 
     @property
     def sent(self) -> int:
