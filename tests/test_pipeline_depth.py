@@ -45,8 +45,9 @@ from hri.pipeline.nodes.depth_gate import DepthGate
 from hri.pipeline.nodes.perception import Detector, PerceptionNode, ViewKeypoints
 from hri.pipeline.nodes.safety import SafetyNode, safety_params
 from hri.pipeline.nodes.source import SourceItem
-from hri.pipeline.replay import Cell, run_replay
+from hri.pipeline.replay import Cell, Scene, run_replay
 from hri.transport.keys import Topic
+from hri.viz.sink import RerunSink, entity_rows
 
 Q = np.array([0.0, -0.3, 0.0, -2.2, 0.0, 1.9, 0.8])
 PAIR = {"enabled": True, "left": "sl", "right": "sr"}
@@ -272,12 +273,24 @@ class _Blind(Detector):
 
 
 @pytest.mark.slow
-def test_replay_with_depth_guards_the_person_the_pose_stage_misses(stereo_recording: Path
-                                                                    ) -> None:
+def test_replay_with_depth_guards_the_person_the_pose_stage_misses(stereo_recording: Path,
+                                                                    tmp_path: Path) -> None:
     cfg = _depth_cell(stereo_recording)
-    seen = run_replay(cfg, max_frames=24)
+    path = tmp_path / "depth.rrd"
+    sinks: list[RerunSink] = []
+
+    def make(scene: Scene) -> RerunSink:
+        sinks.append(RerunSink(scene.robot, scene.source.rig, path=path))
+        return sinks[0]
+
+    seen = run_replay(cfg, max_frames=24, sink=make)
+    sinks[0].close()
     assert seen.faults["depth_frames"] == 4 and seen.faults["depth_invalid"] == 0
     assert seen.watchdog["no_depth"] == 0  # depth arrives with the first hitboxes
+    # the recorder takes the clouds from zenoh, as a live recorder node does
+    rows = entity_rows(path)
+    assert rows["/world/depth/cloud"] == 4
+    assert rows["/world/depth/unexplained"] == 4 and rows["/world/depth/unknown"] == 4
 
     def blind(built: dict[str, Any]) -> None:
         built["perception"].detector = _Blind()

@@ -65,7 +65,7 @@ class RunSink(Protocol):
         """Subscribe to the cell's messages through ``node``."""
 
     def wait_received(self, sent: Sequence[int], timeout_s: float) -> bool:
-        """Wait until the hitbox sets, heat-maps, arm states, occupancy frames sent arrived."""
+        """Wait until the hitbox sets, heat-maps, arm states, occupancy and depth frames arrived."""
 
     def on_frame(self, item: SourceItem, result: PerceptionResult) -> None:
         """Receive a source frame and its 2D keypoints / skeletons."""
@@ -247,7 +247,8 @@ def run_replay(cfg: CellConfig, *, max_frames: int | None = None, realtime: bool
                              realtime, progress, hop_timeout)
             if recorder is not None:
                 recorder.wait_received([safety.hitboxes_sent, safety.maps_sent, sim.sent,
-                                        safety.occupancy_sent], hop_timeout)
+                                        safety.occupancy_sent, perception.depth_sent],
+                                       hop_timeout)
         finally:
             perception.close()
             controller.close()

@@ -8,7 +8,8 @@ capsules of the perceived people at their measured size), ``world/people/envelop
 uncertainty-inflated hitboxes the safety node publishes and the controller uses),
 ``world/people/truth``, ``world/heatmap``, ``world/separation``, ``world/cameras/<view>``
 (static calibration), ``cameras/<view>/image``, ``/keypoints`` and ``/limbs``,
-``series/<name>``; a cell with depth adds ``world/depth/cloud`` (the stereo pair's voxels),
+``series/<name>``; a cell with depth adds ``world/depth/cloud`` (the stereo pair's voxels, as
+the perception node publishes them),
 ``world/depth/unexplained`` (the voxels no skeleton, background or link explains:
 in-process only) and ``world/depth/unknown`` (the UNKNOWN capsules the controller guards).
 One timeline: ``play`` [s]. What is shown first is the blueprint's choice
@@ -39,7 +40,14 @@ from control.safety.hitboxes import HitboxArrays, HitboxModel
 from control.safety.occupancy import OccupancyResult
 from control.safety.pairs import pair_geometry
 from hri.core.errors import ConfigError
-from hri.core.messages import ArmState, BodyRegion, HitboxSet, Occupancy, SafetyMap
+from hri.core.messages import (
+    ArmState,
+    BodyRegion,
+    DepthCloud,
+    HitboxSet,
+    Occupancy,
+    SafetyMap,
+)
 from hri.core.skeleton import TREE_LIMBS
 from hri.pipeline.nodes.controller import ControlOutcome
 from hri.pipeline.nodes.perception import PerceptionResult
@@ -127,7 +135,7 @@ class RerunSink:
 
     # -- zenoh-fed ----------------------------------------------------------------------------
     def subscribe(self, node: Node) -> None:
-        """Receive the cell's messages through ``node`` (hitboxes, heat-map, arm state).
+        """Receive the cell's messages through ``node`` (hitboxes, heat-map, arm state, depth).
 
         Speed scaling and the watchdog come per control period through `on_control`, stamped
         with play time (a command's own stamp is the perception stamp it used).
@@ -137,6 +145,7 @@ class RerunSink:
             node.subscriber(Topic.SAFETY_MAP, callback=self.on_map),
             node.subscriber(Topic.ARM_STATE, callback=self.on_arm_state),
             node.subscriber(Topic.OCCUPANCY, callback=self.on_occupancy),
+            node.subscriber(Topic.DEPTH, callback=self.on_depth_cloud),
         ]
 
     def wait_received(self, sent: Sequence[int], timeout_s: float) -> bool:
@@ -181,6 +190,12 @@ class RerunSink:
             lengths=length, radii=hb.radius, translations=hb.p0, quaternions=quat,
             colors=[UNKNOWN_COLOUR] * len(hb), labels=["unknown"] * len(hb)))
 
+    def on_depth_cloud(self, msg: DepthCloud) -> None:
+        """Log a depth frame's occupied voxels as the perception node published them."""
+        self._at(msg.stamp_s)
+        self.rec.log("world/depth/cloud", self.rr.Points3D(
+            msg.points, radii=msg.voxel_size * 0.25, colors=[(120, 170, 220)] * len(msg.points)))
+
     def on_unexplained(self, result: OccupancyResult) -> None:
         """Log the unexplained voxels of a depth frame (the safety node's, in-process)."""
         self._at(result.hitboxes.stamp_s)
@@ -222,11 +237,6 @@ class RerunSink:
                 pts, radii=max(2.0, size / 250), colors=colours))
             self.rec.log(f"cameras/{name}/limbs", rr.LineStrips2D(
                 strips, radii=max(1.0, size / 500), colors=strip_colours))
-        if result.depth is not None:
-            cloud = result.depth.cloud
-            self.rec.log("world/depth/cloud", rr.Points3D(
-                cloud.points, radii=cloud.voxel_size * 0.25,
-                colors=[(120, 170, 220)] * len(cloud.points)))
         people = result.skeletons.skeletons
         strips3 = [sk.keypoints[[a, b]] for sk in people for a, b in TREE_LIMBS
                    if sk.valid[a] and sk.valid[b]]
