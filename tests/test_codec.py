@@ -202,7 +202,7 @@ def test_wrong_magic_version_and_type() -> None:
     reason, text = reason_and_text(reseal(b"XX" + good[2:]))
     assert (reason, text) == ("bad_magic", "bad magic b'XX'; accepted: b'HZ'")
     reason, text = reason_and_text(reseal(good[:2] + struct.pack("<H", 9) + good[4:]))
-    assert (reason, text) == ("wrong_version", "schema version 9 is not supported; accepted: 2")
+    assert (reason, text) == ("wrong_version", "schema version 9 is not supported; accepted: 3")
     reason, text = reason_and_text(reseal(good[:4] + struct.pack("<H", 77) + good[6:]))
     assert reason == "wrong_type"
     assert text.startswith("message type id 77 is unknown; accepted: 1 (SkeletonSet)")
@@ -274,7 +274,7 @@ def test_version_1_frames_are_refused_naming_both_versions() -> None:
     # 2 would misparse it, and guessing its meaning would be a silent safety decision.
     good = arm_frame()
     reason, text = reason_and_text(reseal(good[:2] + struct.pack("<H", 1) + good[4:]))
-    assert (reason, text) == ("wrong_version", "schema version 1 is not supported; accepted: 2")
+    assert (reason, text) == ("wrong_version", "schema version 1 is not supported; accepted: 3")
 
 
 def direction_box(**over: object) -> Hitbox:

@@ -43,9 +43,12 @@ def occupancies(draw: st.DrawFn) -> Occupancy:
     boxes = tuple(unknown_box((draw(coord), draw(coord), draw(coord)),
                               draw(st.floats(0.01, 2.0)))
                   for _ in range(draw(st.integers(0, 5)) if valid else 0))
+    n = draw(st.integers(0, 50)) if valid else 0
+    points = np.array(draw(st.lists(coord, min_size=3 * n, max_size=3 * n)),
+                      np.float32).reshape(n, 3)
     return Occupancy(stamp_s=draw(stamps), frame_index=draw(st.integers(0, 2**40)),
-                     hitboxes=boxes, voxels=draw(st.integers(0, 10_000)), valid=valid,
-                     seq=draw(st.integers(0, 99)))
+                     hitboxes=boxes, voxels=draw(st.integers(0, 10_000)), points=points,
+                     valid=valid, seq=draw(st.integers(0, 99)))
 
 
 @settings(max_examples=40, deadline=None)
@@ -89,8 +92,13 @@ def test_occupancy_holds_only_unknown_unmeasured_boxes() -> None:
         Occupancy(stamp_s=0.0, frame_index=0, hitboxes=(unknown_box(measured=True),))
     with pytest.raises(MessageError, match="track_id=4"):
         Occupancy(stamp_s=0.0, frame_index=0, hitboxes=(unknown_box(track_id=4),))
-    with pytest.raises(MessageError, match="an invalid occupancy frame carries no hitboxes"):
+    invalid = "an invalid occupancy frame carries no hitboxes and no points"
+    with pytest.raises(MessageError, match=invalid):
         Occupancy(stamp_s=0.0, frame_index=0, hitboxes=(unknown_box(),), valid=False)
+    with pytest.raises(MessageError, match=invalid):
+        Occupancy(stamp_s=0.0, frame_index=0, points=np.zeros((2, 3), np.float32), valid=False)
+    with pytest.raises(MessageError, match="points has shape"):
+        Occupancy(stamp_s=0.0, frame_index=0, points=np.zeros((2, 2), np.float32))
 
 
 def test_occupancy_valid_flag_is_checked_on_decode() -> None:

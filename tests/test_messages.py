@@ -57,7 +57,7 @@ def test_arrays_are_read_only_copies() -> None:
     ("stamp_s", float("inf"), "stamp_s is inf; only finite values are accepted"),
     ("track_id", -2, "track_id is -2; accepted range is [0, 2147483647]"),
     ("frame_id", "", "frame_id '' must be a non-empty string"),
-    ("schema_version", 1, "schema_version 1 is not supported; accepted: 2"),
+    ("schema_version", 1, "schema_version 1 is not supported; accepted: 3"),
     ("velocity_covariance", np.zeros((18, 3)),
      "velocity_covariance has shape (18, 3), expected (18, 3, 3)"),
     ("velocity_covariance", np.full((18, 3, 3), np.inf),

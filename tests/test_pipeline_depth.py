@@ -171,6 +171,9 @@ def test_safety_node_explains_the_frame_and_self_filters() -> None:
     msg = node.process_depth(cloud)
     assert msg.valid and msg.stamp_s == 2.0 and msg.frame_index == 5
     assert len(msg.hitboxes) == 1 and msg.voxels == len(missed)
+    # the unexplained voxels travel with it (for the recorder): only the missed person's
+    assert msg.points.shape == (len(missed), 3)
+    np.testing.assert_allclose(np.sort(msg.points, axis=0), np.sort(missed, axis=0), atol=0.03)
     mid = 0.5 * (msg.hitboxes[0].p0 + msg.hitboxes[0].p1)
     np.testing.assert_allclose(mid, [2.0, -1.0, 1.0], atol=0.05)
     # A cloud older than every hitbox set and 1 s from the arm state has nothing to explain

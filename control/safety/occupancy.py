@@ -193,7 +193,8 @@ class OccupancyResult:
                              valid=False)
         msg = self.hitboxes.to_message()
         return Occupancy(stamp_s=self.hitboxes.stamp_s, frame_index=self.frame_index,
-                         hitboxes=msg.hitboxes, voxels=int(self.points.shape[0]))
+                         hitboxes=msg.hitboxes, voxels=int(self.points.shape[0]),
+                         points=self.points.astype(np.float32))
 
 
 def _invalid(cloud: DepthCloud, reason: str, counts: dict[str, int]) -> OccupancyResult:

@@ -25,10 +25,11 @@ from numpy.typing import NDArray
 
 from hri.core.errors import InputDataError, choices
 
-SCHEMA_VERSION = 2
+SCHEMA_VERSION = 3
 """Version 2 added the hitbox direction fields (v0, v1, speed_sigma, measured) and the
-skeleton velocity covariance; a receiver accepts only its own version (no silent upgrade of
-older frames: an older publisher must be restarted with the new code)."""
+skeleton velocity covariance, version 3 the unexplained voxels of an `Occupancy`; a receiver
+accepts only its own version (no silent upgrade of older frames: an older publisher must be
+restarted with the new code)."""
 N_KEYPOINTS = 18
 KEYPOINT_NAMES: tuple[str, ...] = (
     "nose", "neck", "r_shoulder", "r_elbow", "r_wrist", "l_shoulder", "l_elbow", "l_wrist",
@@ -272,6 +273,10 @@ class SkeletonSet(_Message):
 
 def _zeros3() -> FloatArray:
     return np.zeros(3)
+
+
+def _no_points() -> Float32Array:
+    return np.zeros((0, 3), np.float32)
 
 
 SPEED_BOUND_RTOL = 1e-9
@@ -553,9 +558,11 @@ class Occupancy(_Message):
 
     hitboxes: UNKNOWN-region capsules (track_id −1, unmeasured: the ISO 13855 speed bounds
     them), which the controller guards like a person of unknown speed; voxels: how many
-    unexplained voxels they cover; valid: False when the depth frame could not be judged
-    (too few valid pixels, no background model yet) — then ``hitboxes`` is empty and a cell
-    that declares depth brakes; ``stamp_s`` is the depth frame's camera stamp.
+    unexplained voxels they cover; points: (M, 3) float32 [m] those voxels' centres, for a
+    viewer (the capsules are what is guarded); valid: False when the depth frame could not
+    be judged (too few valid pixels, no background model yet) — then ``hitboxes`` and
+    ``points`` are empty and a cell that declares depth brakes; ``stamp_s`` is the depth
+    frame's camera stamp.
     """
 
     TYPE_NAME: ClassVar[str] = "Occupancy"
@@ -564,6 +571,7 @@ class Occupancy(_Message):
     frame_index: int
     hitboxes: tuple[Hitbox, ...] = ()
     voxels: int = 0
+    points: Float32Array = field(default_factory=_no_points)
     valid: bool = True
     seq: int = 0
     frame_id: str = "world"
@@ -573,6 +581,7 @@ class Occupancy(_Message):
         self._check_header()
         _set(self, "frame_index", _check_int("frame_index", self.frame_index))
         _set(self, "voxels", _check_int("voxels", self.voxels))
+        _set(self, "points", _check_array("points", self.points, (None, 3), np.float32))
         if not isinstance(self.valid, bool | np.bool_):
             raise MessageError(f"valid is {self.valid!r}; a bool is required")
         _set(self, "valid", bool(self.valid))
@@ -584,9 +593,9 @@ class Occupancy(_Message):
                 raise MessageError(
                     f"occupancy hitboxes are region UNKNOWN, unmeasured, track_id -1; got "
                     f"{h.region.name}, measured={h.measured}, track_id={h.track_id}")
-        if not self.valid and self.hitboxes:
-            raise MessageError("an invalid occupancy frame carries no hitboxes; accepted: "
-                               "valid=False with hitboxes=()")
+        if not self.valid and (self.hitboxes or len(self.points)):
+            raise MessageError("an invalid occupancy frame carries no hitboxes and no points; "
+                               "accepted: valid=False with hitboxes=() and no points")
 
 
 Message = (SkeletonSet | HitboxSet | SafetyMap | SpeedLimits | SpeedCommand | ArmState | Heartbeat

@@ -25,7 +25,6 @@ import numpy as np
 
 from control.arm.robot import Robot
 from control.safety.hitboxes import HitboxArrays
-from control.safety.occupancy import OccupancyResult
 from control.sim.oracle import Oracle
 from control.tasks.cycle import WaypointCycle
 from hri.core.errors import HriError
@@ -76,9 +75,6 @@ class RunSink(Protocol):
     def on_arm(self, now_s: float, state: ArmState, truth: HitboxArrays | None,
                separation_m: float) -> None:
         """Receive the arm's state after a period, with the ground-truth people."""
-
-    def on_unexplained(self, result: OccupancyResult) -> None:
-        """Receive a depth frame's unexplained voxels (a cell with depth)."""
 
 
 @dataclass
@@ -232,8 +228,6 @@ def run_replay(cfg: CellConfig, *, max_frames: int | None = None, realtime: bool
         recorder = sink(scene) if sink is not None else None
         if recorder is not None:
             perception.observers.append(recorder.on_frame)
-            if safety.occupancy is not None:
-                safety.on_occupancy = recorder.on_unexplained
             recorder.subscribe(n["recorder"])
         try:
             for name, ready in (("perception", perception.wait_ready),

@@ -207,6 +207,7 @@ def _enc_occupancy(w: _Writer, m: Occupancy) -> None:
     w.u8(int(m.valid))
     _enc_hitboxes(w, HitboxSet(stamp_s=m.stamp_s, hitboxes=m.hitboxes, seq=m.seq,
                                frame_id=m.frame_id))
+    w.array(_F32, m.points)
 
 
 _ENCODERS: dict[type[Message], Callable[[_Writer, Any], None]] = {
@@ -494,8 +495,10 @@ def _dec_occupancy(r: _Reader, seq: int, stamp_s: float) -> Occupancy:
     if valid > 1:
         raise MessageError(f"Occupancy.valid is {valid}; accepted: 0 or 1", "bad_layout")
     hb = _dec_hitboxes(r, seq, stamp_s)
+    points = r.array("points", _F32, (None, 3))
     return Occupancy(stamp_s=stamp_s, frame_index=frame_index, hitboxes=hb.hitboxes,
-                     voxels=voxels, valid=bool(valid), seq=seq, frame_id=hb.frame_id)
+                     voxels=voxels, points=points, valid=bool(valid), seq=seq,
+                     frame_id=hb.frame_id)
 
 
 _DECODERS: dict[type[Message], Callable[[_Reader, int, float], Message]] = {

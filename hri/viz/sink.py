@@ -10,8 +10,8 @@ uncertainty-inflated hitboxes the safety node publishes and the controller uses)
 (static calibration), ``cameras/<view>/image``, ``/keypoints`` and ``/limbs``,
 ``series/<name>``; a cell with depth adds ``world/depth/cloud`` (the stereo pair's voxels, as
 the perception node publishes them),
-``world/depth/unexplained`` (the voxels no skeleton, background or link explains:
-in-process only) and ``world/depth/unknown`` (the UNKNOWN capsules the controller guards).
+``world/depth/unexplained`` (the voxels no skeleton, background or link explains) and
+``world/depth/unknown`` (the UNKNOWN capsules the controller guards), all three from zenoh.
 One timeline: ``play`` [s]. What is shown first is the blueprint's choice
 (`hri.viz.blueprint`).
 """
@@ -37,7 +37,6 @@ from numpy.typing import NDArray
 from control.arm.kinematics import link_segments
 from control.arm.robot import Robot
 from control.safety.hitboxes import HitboxArrays, HitboxModel
-from control.safety.occupancy import OccupancyResult
 from control.safety.pairs import pair_geometry
 from hri.core.errors import ConfigError
 from hri.core.messages import (
@@ -179,8 +178,14 @@ class RerunSink:
             colors=_speed_colours(speed[tuple(idx.T)])))
 
     def on_occupancy(self, msg: Occupancy) -> None:
-        """Log the UNKNOWN capsules of a depth frame (magenta: guarded like a person)."""
+        """Log a depth frame's unexplained voxels and UNKNOWN capsules, as published.
+
+        Magenta: guarded like a person.
+        """
         self._at(msg.stamp_s)
+        v = msg.points
+        self.rec.log("world/depth/unexplained", self.rr.Boxes3D(
+            centers=v, half_sizes=np.full((len(v), 3), 0.02), colors=[UNKNOWN_COLOUR] * len(v)))
         if not msg.hitboxes:
             self.rec.log("world/depth/unknown", self.rr.Clear(recursive=False))
             return
@@ -195,13 +200,6 @@ class RerunSink:
         self._at(msg.stamp_s)
         self.rec.log("world/depth/cloud", self.rr.Points3D(
             msg.points, radii=msg.voxel_size * 0.25, colors=[(120, 170, 220)] * len(msg.points)))
-
-    def on_unexplained(self, result: OccupancyResult) -> None:
-        """Log the unexplained voxels of a depth frame (the safety node's, in-process)."""
-        self._at(result.hitboxes.stamp_s)
-        v = result.points
-        self.rec.log("world/depth/unexplained", self.rr.Boxes3D(
-            centers=v, half_sizes=np.full((len(v), 3), 0.02), colors=[UNKNOWN_COLOUR] * len(v)))
 
     def on_arm_state(self, msg: ArmState) -> None:
         """Log the arm's link capsules from its measured joints."""
