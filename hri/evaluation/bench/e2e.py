@@ -219,6 +219,10 @@ def _node_process(name: str, cfg: Any, origin: float, port: int, keys: Any, read
              on_built=built, keys=keys)
 
 
+NODE_START_S = 120.0
+"""How long the bench waits for every node process to come up (compiling, loading networks)."""
+
+
 def _run_processes(args: argparse.Namespace) -> dict[str, Any]:
     import multiprocessing as mp
 
@@ -244,13 +248,19 @@ def _run_processes(args: argparse.Namespace) -> dict[str, Any]:
             proc.start()
             procs.append(proc)
         try:
-            for _ in names:
+            up, deadline = 0, time.monotonic() + NODE_START_S
+            while up < len(names):
                 try:
-                    ready.get(timeout=120.0)
+                    ready.get(timeout=0.5)
+                    up += 1
+                    continue
                 except queue.Empty:
-                    dead = {p.name: p.exitcode for p in procs if not p.is_alive()}
-                    return {"ok": False, "error": "a node did not come up within 120 s",
-                            "exited": dead}
+                    pass
+                dead = {p.name: p.exitcode for p in procs if not p.is_alive()}
+                if dead or time.monotonic() > deadline:
+                    why = (f"node(s) {sorted(dead)} exited before coming up (its log above)"
+                           if dead else f"a node did not come up within {NODE_START_S:.0f} s")
+                    return {"ok": False, "error": why, "exited": dead}
             time.sleep(args.warmup_s)
             t0 = time.perf_counter()
             measuring.set()
