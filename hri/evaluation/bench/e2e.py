@@ -61,22 +61,28 @@ STAGES = ("frame_age", "perception", "safety", "to_controller", "to_arm")
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of `hri bench e2e`."""
     parser.add_argument("--seconds", type=float, default=10.0, help="measured run time")
-    parser.add_argument("--views", default="cam01,cam03", help="two (or more) views")
+    parser.add_argument("--config", default=None,
+                        help="a cell configuration TOML to measure (its source, perception, "
+                             "safety and controller); the options below override it where "
+                             "given (default: the built-in cell at 30 Hz, cam01 + cam03)")
+    parser.add_argument("--views", default=None,
+                        help="two (or more) views (default: the cell's; cam01,cam03)")
     parser.add_argument("--detector", choices=("people", "network", "keypoints2d"),
-                        default="people", help="perception detector (default: the cell's, "
+                        default=None, help="perception detector (default: the cell's, "
                         "people)")
-    parser.add_argument("--rate-hz", type=float, default=30.0, help="input frame rate")
+    parser.add_argument("--rate-hz", type=float, default=None,
+                        help="input frame rate (default: the cell's; 30)")
     parser.add_argument("--threads", type=int, default=None,
                         help="network threads per worker (default: the cell's)")
-    parser.add_argument("--schedule", choices=("alternate", "all"), default="alternate",
-                        help="the tracking stage's network schedule (default alternate: one "
-                             "network pass per frame for two views; the demo cell runs 'all' "
-                             "at 10 Hz)")
+    parser.add_argument("--schedule", choices=("alternate", "all"), default=None,
+                        help="the tracking stage's network schedule (default: the cell's; "
+                             "alternate, one network pass per frame for two views; the demo "
+                             "cell runs 'all' at 10 Hz)")
     parser.add_argument("--keypoints", choices=("movenet", "openpose"), default=None,
                         help="the tracking stage's keypoint source (default: the cell's)")
-    parser.add_argument("--network-every", type=int, default=1,
+    parser.add_argument("--network-every", type=int, default=None,
                         help="the network on every n-th perceived frame, the image motion "
-                             "carrying the others (default 1; the demo cell runs 6 at 60 Hz)")
+                             "carrying the others (default: the cell's; 1)")
     parser.add_argument("--crop-precision", choices=("f32", "bf16", "int8"), default=None,
                         help="the MoveNet crop network's precision (default: the cell's)")
     parser.add_argument("--warmup-s", type=float, default=2.0,
@@ -103,24 +109,52 @@ Marks = dict[str, dict[float, float]]
 
 
 def bench_config(args: argparse.Namespace) -> Any:
-    """Return the cell configuration measured: defaults with the chosen views, detector, rate."""
-    from hri.pipeline.config import CellConfig, load_cell_config
+    """Return the cell configuration measured and its input rate [Hz].
 
-    cfg = (load_cell_config(DEPTH_CELL) if getattr(args, "depth", False) else CellConfig())
-    perc = replace(cfg.perception, detector=args.detector,
-                   views=tuple(v for v in args.views.split(",") if v),
-                   every=max(1, round(60.0 / args.rate_hz)), schedule=args.schedule,
-                   network_every=args.network_every)
-    if args.threads is not None:
-        perc = replace(perc, threads=args.threads)
-    if args.keypoints is not None:
-        perc = replace(perc, keypoints=args.keypoints)
-    if getattr(args, "crop_precision", None) is not None:
-        perc = replace(perc, crop_precision=args.crop_precision)
+    ``--config`` (or ``--depth``: the depth cell) gives the cell; otherwise the built-in cell
+    with cam01 + cam03 at 30 Hz. Options given on the command line override it.
+    """
+    from hri.core.errors import ConfigError
+    from hri.pipeline.config import CellConfig, load_cell_config
+    from hri.pipeline.depth import pose_views
+    from perception.recording import read_recording_info
+
+    path = getattr(args, "config", None)
+    if path is not None and getattr(args, "depth", False):
+        raise ConfigError("--config and --depth: the depth cell is a configuration too; "
+                          f"accepted: --config {DEPTH_CELL} or --depth alone")
+    if path is not None:
+        cfg = load_cell_config(Path(path))
+    elif getattr(args, "depth", False):
+        cfg = load_cell_config(DEPTH_CELL)
+    else:
+        cfg = CellConfig()
+        cfg = replace(cfg, perception=replace(cfg.perception, views=("cam01", "cam03")))
+    if cfg.source.kind != "recording":
+        raise ConfigError(f"hri bench e2e replays a recording; the cell's [source].kind is "
+                          f"{cfg.source.kind!r} (accepted: recording)")
+    info = read_recording_info(cfg.source.path)
+    fps = info.fps
+    perc = cfg.perception
+    if not perc.views:  # the pose stage's views (`pipeline.depth.pose_views`), named
+        perc = replace(perc, views=pose_views(cfg, info.views))
+    if path is None:
+        perc = replace(perc, every=max(1, round(fps / 30.0)), schedule="alternate",
+                       network_every=1, detector="people")
+    if args.rate_hz is not None:
+        perc = replace(perc, every=max(1, round(fps / args.rate_hz)))
+    given = {"views": None if args.views is None else
+             tuple(v for v in args.views.split(",") if v),
+             "detector": args.detector, "schedule": args.schedule,
+             "network_every": args.network_every, "threads": args.threads,
+             "keypoints": args.keypoints,
+             "crop_precision": getattr(args, "crop_precision", None)}
+    perc = replace(perc, **{k: v for k, v in given.items() if v is not None})
+    input_hz = fps / perc.every
     if cfg.depth.enabled:  # depth at DEPTH_RATE_HZ whatever the pose stage's rate
         cfg = replace(cfg, depth=replace(cfg.depth, every=max(
-            1, round(args.rate_hz / DEPTH_RATE_HZ))))
-    return replace(cfg, perception=perc)
+            1, round(input_hz / DEPTH_RATE_HZ))))
+    return replace(cfg, perception=perc), input_hz
 
 
 def run(args: argparse.Namespace) -> dict[str, Any]:
@@ -231,7 +265,7 @@ def _run_processes(args: argparse.Namespace) -> dict[str, Any]:
     from hri.transport.config import free_port, loopback_hub
     from hri.transport.session import Node
 
-    cfg = bench_config(args)
+    cfg, input_hz = bench_config(args)
     ctx = mp.get_context("spawn")
     ready, out = ctx.Queue(), ctx.Queue()
     measuring, done = ctx.Event(), ctx.Event()
@@ -291,10 +325,9 @@ def _run_processes(args: argparse.Namespace) -> dict[str, Any]:
         if a is not None:
             p0, p1 = a, b
     assert p0 is not None and p1 is not None
-    every = cfg.perception.every
     report = _report(args, marks, p1.delivered - p0.delivered,
                      p1.dropped_stale - p0.dropped_stale, p1.unreadable - p0.unreadable,
-                     wall_s, cpu, 60.0 / every, cfg, ARM_PHASE)
+                     wall_s, cpu, input_hz, cfg, ARM_PHASE)
     # set by run_node in the perception process, as in the daemon
     report["memory"] = {"malloc_arenas": PERCEPTION_ARENAS, "trim_s": TRIM_S,
                         "rss_end_mib": rss}
@@ -322,10 +355,9 @@ def _run_threads(args: argparse.Namespace) -> dict[str, Any]:
 
     # as run_node does for the perception process, before any thread of this one allocates
     arenas_limited = limit_arenas(PERCEPTION_ARENAS)
-    cfg = bench_config(args)
+    cfg, input_hz = bench_config(args)
     scene = build_scene(cfg, None)
-    every = max(1, round(scene.source.fps / args.rate_hz))
-    cfg = replace(cfg, perception=replace(cfg.perception, every=every))
+    every = cfg.perception.every
     T = cfg.controller.period_s
     params = safety_params(cfg.safety, cfg.controller)
     task = WaypointCycle.for_robot(scene.robot, cfg.task.waypoints)
@@ -392,7 +424,7 @@ def _run_threads(args: argparse.Namespace) -> dict[str, Any]:
     report = _report(args, marks, pace1.delivered - pace0.delivered,
                      pace1.dropped_stale - pace0.dropped_stale,
                      pace1.unreadable - pace0.unreadable, wall_s, {"all": cpu_s / wall_s},
-                     scene.source.fps / every, cfg, ARM_PHASE)
+                     input_hz, cfg, ARM_PHASE)
     report["memory"] = {"malloc_arenas": PERCEPTION_ARENAS, "accepted": arenas_limited,
                         "trim_s": TRIM_S, "trims": trimmer.trims}
     return report
@@ -465,7 +497,8 @@ def _report(args: argparse.Namespace, marks: Marks, delivered: int, dropped: int
         if "perception" in cores and delivered else None,
         "load_average_1min": os.getloadavg()[0], "cpu_count": os.cpu_count(),
         "mode": args.mode, "input_hz": input_hz, "views": list(cfg.perception.views),
-        "detector": args.detector, "threads_per_worker": cfg.perception.threads,
+        "detector": cfg.perception.detector, "config": getattr(args, "config", None),
+        "threads_per_worker": cfg.perception.threads,
         "keypoints": cfg.perception.keypoints, "crop_precision": cfg.perception.crop_precision,
         "control_period_ms": T * 1e3, "arm_phase": arm_phase, "target_p99_ms": 100.0,
         "met": bool(lat["p99"] <= 100.0),
