@@ -19,7 +19,7 @@ from control.safety.decider import (
     decision_params,
 )
 from control.safety.hitboxes import HitboxArrays
-from control.safety.human_aware import PathState, stop_decels
+from control.safety.human_aware import PathState, directed_rates, stop_decels
 from control.safety.limits import make_rule
 from control.safety.pairs import hitbox_limits, pair_geometry
 from hri.core.errors import ConfigError
@@ -110,11 +110,20 @@ def test_each_link_brakes_at_its_own_deceleration_and_the_hold_enters_the_reacti
     T_r = 0.06 + T + 1 / 30
     assert params.reaction_time(scene.age_s) == pytest.approx(T_r)
     gap, normal = pair_geometry(scene.link_segments, scene.link_radii, people)
-    ref = hitbox_limits(gap, normal, people, params, T_r, a_s=decels).min(axis=1)
+    # The hri scene carries the links' directed rates over the stretch (hold included).
+    directed = directed_rates(PATH.profiles[3], got.point.state, PATH.limits[3], T, 1 / 30,
+                              k_eff)
+    assert scene.directed is not None
+    np.testing.assert_allclose(scene.directed.vectors, directed.vectors, rtol=1e-12)
+    ref = hitbox_limits(gap, normal, people, params, T_r, a_s=decels,
+                        directed=directed).min(axis=1)
     np.testing.assert_allclose(got.decision.link_speed, ref, rtol=1e-9, atol=1e-9)
+    # Charging every link its full speed towards the face is stricter, never looser.
+    full = hitbox_limits(gap, normal, people, params, T_r, a_s=decels).min(axis=1)
+    assert np.all(full <= ref + 1e-12) and not np.allclose(full, ref, rtol=1e-3)
     # One deceleration for every link (the deployed controller before) is not what it uses.
     one = hitbox_limits(gap, normal, people, params, T_r).min(axis=1)
-    assert not np.allclose(one, ref, rtol=1e-3)
+    assert not np.allclose(one, full, rtol=1e-3)
     # The baselines round each link's deceleration down to the grid: never faster.
     grid = np.floor(np.log(decels) / math.log(DECEL_GRID))
     rounded = hitbox_limits(gap, normal, people, params, T_r,

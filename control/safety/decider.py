@@ -4,7 +4,8 @@ The scenario suite and the deployed controller node call the same `Decider.decid
 suite's figures are those of the controller the daemon runs. The arm executes a closed cycle
 of straight joint-space segments (`TaskPath`); the decider finds where the measured joint
 state lies on it (`TaskPath.locate`), takes each link's nominal speed k_eff·v_σ and its
-guaranteed stopping deceleration from that segment's profile (`human_aware.stop_decels`),
+guaranteed stopping deceleration from that segment's profile (`human_aware.stop_decels`)
+and, for ``hri``, the links' directed rates over the stopping stretch (`directed_rates`),
 builds the rules' scene (`limits.arm_scene`, the one scene builder) and applies the rule:
 ``hri`` with every link's own deceleration, the baselines (one deceleration each) link group
 by link group on a geometric grid rounded down. Where the state fits several segments equally
@@ -26,7 +27,13 @@ from control.arm.kinematics import chain
 from control.arm.robot import Robot
 from control.compiled import compiled
 from control.safety.hitboxes import HitboxArrays
-from control.safety.human_aware import PathLimits, PathState, SegmentProfile, stop_decels
+from control.safety.human_aware import (
+    PathLimits,
+    PathState,
+    SegmentProfile,
+    directed_rates,
+    stop_decels,
+)
 from control.safety.limits import (
     DecisionReason,
     HriRule,
@@ -256,11 +263,14 @@ class Decider:
         """
         k = point.segment % self.path.n_segments
         limits, profile = self.path.limits[k], self.path.profiles[k]
-        k_eff, decels = stop_decels(profile, point.state, limits, self.params.control_period_s)
+        T = self.params.control_period_s
+        k_eff, decels = stop_decels(profile, point.state, limits, T)
+        directed = (directed_rates(profile, point.state, limits, T, self.params.brake_delay_s,
+                                   k_eff) if isinstance(self.rule, HriRule) else None)
         scene = arm_scene(self.path.robot, q, self.path.deltas[k] * limits.v, hitboxes, now_s,
                           perception_valid=perception_valid, unknown_map=unknown_map,
                           link_segments=link_segments, link_speed_nominal=k_eff * limits.v,
-                          link_decel=decels)
+                          link_decel=decels, directed=directed)
         return Decided(np.asarray(q, dtype=np.float64), np.asarray(qd, dtype=np.float64),
                        point, scene, self._apply(scene, decels))
 

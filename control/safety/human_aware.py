@@ -35,6 +35,7 @@ from control.arm.robot import Robot
 from control.compiled import compiled
 from control.motion.joint import JointLimits, brake_accel, joint_accel
 from control.safety.limits import link_speeds
+from control.safety.pairs import DirectedRates
 
 FloatArray = NDArray[np.float64]
 
@@ -101,23 +102,36 @@ def link_rates(robot: Robot, q: FloatArray, dq: FloatArray, eps: float = 1e-6) -
 
 @dataclass(frozen=True, eq=False)
 class SegmentProfile:
-    """k_i(σ) of one segment sampled on a grid: k (G, dof) [m] at sigma (G,) (precomputed).
+    """k_i(σ) of one segment sampled on a grid: k (G + 1, dof) [m] at sigma (G + 1,).
 
     Between grid points k is bounded by the larger neighbour times `PROFILE_SLACK` (k is
-    smooth along a segment; 200 cells over ≤ 1.2 rad of joint motion).
+    smooth along a segment; 200 cells over ≤ 1.2 rad of joint motion). jac: (G + 1, dof, 2, 3)
+    [m] ∂p_e/∂σ of each link's two axis endpoints (k is the larger endpoint's norm);
+    cell_change: (G, dof) [m] max over the two endpoints of |jac[g + 1] − jac[g]|: between
+    grid points a smooth jac stays within that of the nearer grid value (half of it where it
+    is linear over the cell), the directed rule's pad (`directed_rates`).
     """
 
     sigma: FloatArray
     k: FloatArray
+    jac: FloatArray
+    cell_change: FloatArray
 
     @staticmethod
-    def build(robot: Robot, q_a: FloatArray, q_b: FloatArray, cells: int = 200
-              ) -> SegmentProfile:
-        """Sample k along the segment q_a → q_b."""
+    def build(robot: Robot, q_a: FloatArray, q_b: FloatArray, cells: int = 200,
+              eps: float = 1e-6) -> SegmentProfile:
+        """Sample k and the endpoint derivatives along the segment q_a → q_b."""
         sig = np.linspace(0.0, 1.0, cells + 1)
         dq = q_b - q_a
-        k = np.array([link_rates(robot, q_a + s * dq, dq) for s in sig])
-        return SegmentProfile(sigma=sig, k=k)
+        ks, jacs = [], []
+        for s in sig:
+            at = link_segments(robot, q_a + s * dq)
+            nxt = link_segments(robot, q_a + s * dq + dq * eps)
+            ks.append(link_speeds(at, nxt, eps))  # `link_rates`
+            jacs.append((nxt - at) / eps)
+        jac = np.ascontiguousarray(np.array(jacs))
+        change = np.linalg.norm(np.diff(jac, axis=0), axis=3).max(axis=2)
+        return SegmentProfile(sigma=sig, k=np.array(ks), jac=jac, cell_change=change)
 
     def at(self, sigma: float) -> FloatArray:
         """K at σ (linear interpolation), (dof,)."""
@@ -176,3 +190,24 @@ def _stop_decels(k: FloatArray, sigma: float, sigma_dot: float, v: float, B: flo
         ke = max(k_now, 0.5 * k_max)
         k_eff[d] = ke
         decel[d] = max(B * ke * ke / k_max, MIN_DECEL)
+
+
+def directed_rates(profile: SegmentProfile, state: PathState, limits: PathLimits, T: float,
+                   hold_s: float, k_full: FloatArray) -> DirectedRates:
+    """Return the links' endpoint derivatives over the stopping stretch (the directed rule).
+
+    The stretch runs from σ over the decision's hold and a control cycle at the larger of σ̇
+    and the cruise speed, then braking at B_σ (`stop_decels`' stretch plus the hold, during
+    which the cap stands): every grid point whose cell meets it. pad: the largest
+    `SegmentProfile.cell_change` over those cells (see `pairs.DirectedRates`). k_full: (dof,)
+    the links' full rates (`stop_decels`' k_eff).
+    """
+    g = profile.sigma.shape[0] - 1
+    sd = max(state.sigma_dot, limits.v)
+    sigma = min(max(state.sigma, 0.0), 1.0)
+    reach = min(1.0, sigma + sd * (T + max(hold_s, 0.0)) + sd * sd / (2.0 * limits.B))
+    lo = min(max(int(sigma * g), 0), g - 1)
+    hi = min(max(int(math.ceil(reach * g)), lo + 1), g)
+    return DirectedRates(vectors=profile.jac[lo:hi + 1],
+                         pad=profile.cell_change[lo:hi].max(axis=0),
+                         k=np.asarray(k_full, dtype=np.float64), path_decel=float(limits.B))

@@ -26,6 +26,7 @@ from control.arm.robot import Robot
 from control.compiled import compiled
 from control.safety.hitboxes import HitboxArrays
 from control.safety.pairs import (
+    DirectedRates,
     PreparedHitboxes,
     SafetyParams,
     fast_link_limits,
@@ -57,7 +58,9 @@ class SafetyScene:
     None; link_points: (n, k, 3) sample points on each link for the heat-map lookup, or None;
     link_decel: (n,) each link's guaranteed stopping deceleration [m/s²]
     (`human_aware.stop_decels`), or None: `SafetyParams.stop_decel` for every link (the ``hri``
-    rule uses it; the baselines take the parameters' single value).
+    rule uses it; the baselines take the parameters' single value);
+    directed: the links' directed rates (`pairs.DirectedRates`), or None: the ``hri`` rule
+    charges every link its full speed towards every hitbox (the baselines always do).
     """
 
     now_s: float
@@ -71,6 +74,7 @@ class SafetyScene:
     unknown_map: SafetyMap | None = None
     link_points: FloatArray | None = None
     link_decel: FloatArray | None = None
+    directed: DirectedRates | None = None
 
     @property
     def n_links(self) -> int:
@@ -179,6 +183,9 @@ def _lookup(points: FloatArray, origin: FloatArray, inv_voxel: float, top: NDArr
 class HriRule(SpeedRule):
     """Ours: per link × hitbox protective separation with body regions and direction.
 
+    Direction on both sides: the person's closing speed along the pair's normal and, where
+    the scene has `DirectedRates`, the link's speed towards the hitbox (`pairs.hitbox_limits`).
+
     Keeps the per-hitbox constants of the last perception frame (`pairs.prepare`): the
     cycle runs several times per frame. The cache is an optimisation only; results equal
     `pairs.hitbox_limits` on `pairs.pair_geometry` (tested). The contact speed allows for the
@@ -219,8 +226,8 @@ class HriRule(SpeedRule):
                 scene.link_segments, scene.link_radii,
                 self.prepared(scene.hitboxes, params),
                 params.reaction_time(scene.age_s),
-                params.stop_decel if scene.link_decel is None else scene.link_decel
-            ).min(axis=1)
+                params.stop_decel if scene.link_decel is None else scene.link_decel,
+                scene.directed).min(axis=1)
         else:
             limits = np.full(scene.n_links, np.inf)
         if scene.unknown_map is not None and scene.link_points is not None:
@@ -402,7 +409,8 @@ def arm_scene(robot: Robot, q: FloatArray, qd_nominal: FloatArray, hitboxes: Hit
               unknown_map: SafetyMap | None = None, samples_per_link: int = 5,
               dt: float = 1e-6, link_segments: FloatArray | None = None,
               link_speed_nominal: FloatArray | None = None,
-              link_decel: FloatArray | None = None) -> SafetyScene:
+              link_decel: FloatArray | None = None,
+              directed: DirectedRates | None = None) -> SafetyScene:
     """Build the `SafetyScene` of an arm at q moving with joint velocity qd_nominal at s = 1.
 
     qd_nominal: (dof,) the task trajectory's joint velocity at nominal timing [rad/s or m/s]
@@ -413,7 +421,8 @@ def arm_scene(robot: Robot, q: FloatArray, qd_nominal: FloatArray, hitboxes: Hit
     link_segments: (dof, 2, 3) the segments at q [m] when the caller already has them (the
     control cycle shares them with `control.motion.multi.cycle`); link_speed_nominal: (dof,) [m/s]
     when the caller already knows them; each is computed from q, qd_nominal when None.
-    link_decel: (dof,) each link's guaranteed stopping deceleration [m/s²] (`SafetyScene`).
+    link_decel: (dof,) each link's guaranteed stopping deceleration [m/s²] (`SafetyScene`);
+    directed: the links' directed rates (`SafetyScene`).
     """
     if samples_per_link < 2:
         raise ConfigError(f"samples_per_link must be >= 2, got {samples_per_link}")
@@ -450,4 +459,4 @@ def arm_scene(robot: Robot, q: FloatArray, qd_nominal: FloatArray, hitboxes: Hit
                        link_speed_nominal=nominal, base_world=c.base_origin,
                        hitboxes=hitboxes, perception_stamp_s=hitboxes.stamp_s,
                        perception_valid=perception_valid, unknown_map=unknown_map,
-                       link_points=points, link_decel=link_decel)
+                       link_points=points, link_decel=link_decel, directed=directed)

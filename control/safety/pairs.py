@@ -72,6 +72,59 @@ class SafetyParams:
         return max(age_s, 0.0) + self.control_period_s + self.brake_delay_s
 
 
+DIRECTED_FLOOR = 1e-3
+"""Floor of a pair's directed rate k_d as a fraction of the link's full rate k: nothing divides
+by zero, and a link moving (nearly) parallel to the separating plane is still charged a
+little."""
+
+
+@dataclass(frozen=True, eq=False)
+class DirectedRates:
+    """What the ``hri`` rule needs to charge a link only its speed towards each hitbox.
+
+    ISO/TS 15066 §5.5.4 takes the robot's speed in the direction of the operator. Along a
+    joint-space segment q(σ) every link endpoint e moves at ṗ_e = J_e(σ)·σ̇ with J_e = ∂p_e/∂σ
+    [m]. vectors: (m, n, 2, 3) J_e of every link's two axis endpoints at the m ≥ 1 profile grid
+    points of the stopping stretch; pad: (n,) [m] how far J_e may stray from a grid value
+    between grid points (`SegmentProfile.cell_change`); k: (n,) the link's full rate [m], its
+    nominal speed over v_σ (`stop_decels`' k_eff); path_decel: B_σ [1/s²], the braking of σ.
+    With the pair's separating normal n (hitbox → link) the link approaches the hitbox at most
+    at k_d·σ̇, k_d = max over grid points and endpoints of (−n·J_e) + pad, floored at
+    `DIRECTED_FLOOR`·k (`directed_rate`).
+    """
+
+    vectors: FloatArray
+    pad: FloatArray
+    k: FloatArray
+    path_decel: float
+
+    def __post_init__(self) -> None:
+        m = self.vectors.shape[0] if self.vectors.ndim == 4 else 0
+        n = self.k.shape[0] if self.k.ndim == 1 else -1
+        if (m < 1 or self.vectors.shape[1:] != (n, 2, 3) or self.pad.shape != (n,)
+                or not self.path_decel > 0.0):
+            raise ConfigError(f"DirectedRates needs vectors (m >= 1, n, 2, 3), pad (n,), k (n,) "
+                              f"and path_decel > 0; got {self.vectors.shape}, "
+                              f"{self.pad.shape}, {self.k.shape}, {self.path_decel}")
+
+
+def directed_rate(normal: FloatArray, directed: DirectedRates) -> FloatArray:
+    """k_d (n, H) [m]: the bound on link i's approach to hitbox j per unit σ̇ (reference form).
+
+    normal: (n, H, 3) unit normals (`pair_geometry`; zero where undefined → NaN: the rule then
+    charges the full rate). The projection argument: n separates the two convex capsules at
+    the decision, so for any later pose their distance is at least min over the link of n·x
+    minus max over the hitbox of n·y; a rigid link's points move affinely along its axis, so
+    the link's part of that shrinks by at most max over its endpoints of ∫ −n·ṗ_e dt ≤ k_d·Δσ.
+    """
+    approach = -np.einsum("miek,ijk->mije", directed.vectors, normal)
+    kd = approach.max(axis=(0, 3)) + directed.pad[:, None]
+    kd = np.maximum(kd, DIRECTED_FLOOR * directed.k[:, None])
+    has_n = np.any(normal != 0.0, axis=-1)
+    out: FloatArray = np.where(has_n & (directed.k[:, None] > 0.0), kd, np.nan)
+    return out
+
+
 def pair_geometry(link_segments: FloatArray, link_radii: FloatArray, hb: HitboxArrays
                   ) -> tuple[FloatArray, FloatArray]:
     """Gaps (n, H) [m] between link and hitbox surfaces and unit normals (n, H, 3).
@@ -155,19 +208,38 @@ def closing_model(gap: FloatArray, normal: FloatArray, hb: HitboxArrays, params:
 
 
 def hitbox_limits(gap: FloatArray, normal: FloatArray, hb: HitboxArrays, params: SafetyParams,
-                  T_r: float, a_s: FloatArray | float | None = None) -> FloatArray:
+                  T_r: float, a_s: FloatArray | float | None = None,
+                  directed: DirectedRates | None = None) -> FloatArray:
     """Return the allowed robot-point speed (P, H) [m/s] at gaps (P, H) with normals (P, H, 3).
 
     The reference implementation (`closing_model` then `max_link_speed`);
     `fast_link_limits` is the fused hot path of the same mathematics. a_s: the stopping
     deceleration [m/s²], a float or one per point (P,); None: params.stop_decel.
+    directed: the links' directed rates (P = n links): each pair may also move as fast as
+    S_p with the link's speed towards the hitbox allows (`directed_rate`; the larger of the
+    two limits, each sufficient on its own), as a full link speed (the time scale divides it
+    by the full nominal k·v_σ). The contact escape (v ≤ v_c) stays in the full speed.
     """
     v_n, v_cap, a_h, v_c, margin = closing_model(gap, normal, hb, params, T_r, a_s)
     decel = params.stop_decel if a_s is None else np.asarray(a_s, dtype=np.float64)
     if isinstance(decel, np.ndarray) and decel.ndim == 1:
         decel = decel[:, None]
-    return max_link_speed(gap, v_n=v_n, v_cap=v_cap, a_h=a_h, v_c=v_c, margin=margin, T_r=T_r,
-                          a_s=decel)
+    full: FloatArray = max_link_speed(gap, v_n=v_n, v_cap=v_cap, a_h=a_h, v_c=v_c,
+                                      margin=margin, T_r=T_r, a_s=decel)
+    if directed is None:
+        return full
+    kd = directed_rate(normal, directed)
+    k = directed.k[:, None]
+    ok = np.isfinite(kd)
+    kd_safe = np.where(ok, kd, 1.0)
+    ratio = np.where(ok, kd_safe / np.where(k > 0.0, k, 1.0), 1.0)
+    # In σ terms: travel k_d·(σ̇·T_r + (σ̇² − σ̇_c²)/(2B)), stopping time (σ̇ − σ̇_c)/B, with
+    # σ̇_c = v_c/k the speed the full link may keep into contact: S_p in the directed speed
+    # u = k_d·σ̇ with v_c' = v_c·k_d/k and a_s = B·k_d; back in full speed u·k/k_d.
+    u = max_link_speed(gap, v_n=v_n, v_cap=v_cap, a_h=a_h, v_c=v_c * ratio, margin=margin,
+                       T_r=T_r, a_s=directed.path_decel * kd_safe)
+    out: FloatArray = np.where(ok, np.maximum(full, u / ratio), full)
+    return out
 
 
 NORMAL_MIN_DISTANCE = 1e-6
@@ -234,9 +306,14 @@ def prepare(hb: HitboxArrays, params: SafetyParams) -> PreparedHitboxes:
 
 @compiled
 def _link_limits_kernel(seg: FloatArray, radii: FloatArray, tab: FloatArray, T_r: float,
-                        a_s: FloatArray, out: FloatArray) -> None:
-    """`fast_link_limits` into out (n, H): seg (n, 2, 3), radii (n,), tab (H, 27), a_s (n,)."""
+                        a_s: FloatArray, vecs: FloatArray, pad: FloatArray, k_full: FloatArray,
+                        path_decel: float, out: FloatArray) -> None:
+    """`fast_link_limits` into out (n, H): seg (n, 2, 3), radii (n,), tab (H, 27), a_s (n,).
+
+    vecs (m, n, 2, 3), pad (n,), k_full (n,), path_decel: `DirectedRates` (m = 0: none).
+    """
     n, h = seg.shape[0], tab.shape[0]
+    m = vecs.shape[0]
     near_d, near_v, far_v, shave = (ISO13855_NEAR_DISTANCE, ISO13855_NEAR_SPEED,
                                     ISO13855_FAR_SPEED, ROOT_SHAVE)
     for i in range(n):
@@ -291,37 +368,56 @@ def _link_limits_kernel(seg: FloatArray, radii: FloatArray, tab: FloatArray, T_r
             v_c = max(contact - v_cap,
                       (contact - max(v_n, 0.0) - a_h * T_r) / (1.0 + a_h * inv_as), 0.0)
             slack = (tab[j, _MARGIN] - gap)
-            # The three pieces of S_h (cap: α = v_cap; zero; accel: α = v_n, β = a_h/2), each
-            # C2·u² + C1·u + C0 ≤ 0 in u = v − v_c ≥ 0 (see `fast_link_limits`); −1 where
-            # infeasible (C0 > 0).
-            r_cap = r_zero = r_acc = -1.0
-            for piece in range(3):
-                beta = 0.5 * a_h if piece == 2 else 0.0
-                va = v_c + (v_cap if piece == 0 else (v_n if piece == 2 else 0.0))
-                c0 = va * T_r + (slack + beta * (T_r * T_r))
-                if c0 > 0.0:
-                    continue
-                c2 = beta * (inv_as * inv_as) + 0.5 * inv_as
-                c1 = va * inv_as + (2.0 * beta * inv_as * T_r + T_r)
-                sq = math.sqrt(max(c1 * c1 - 4.0 * c2 * c0, 0.0))
-                # The larger root, cancellation-free for each sign of C1 (|C1| + sq is 0 only
-                # where C1 = C0 = 0, and then the root is 0).
-                hi = abs(c1) + sq
-                u = c0 * -2.0 / max(hi, 1e-200) if c1 >= 0.0 else hi * (0.5 / c2)
-                # v = v_c + u, a hair inside (v − shave·(1 + v)): rounding never puts S_p(v)
-                # above the gap.
-                v = (u + v_c) * (1.0 - shave) - shave
-                if piece == 0:
-                    r_cap = v
-                elif piece == 1:
-                    r_zero = v
-                else:
-                    r_acc = v
-            out[i, j] = max(max(r_cap, min(r_zero, r_acc)), v_c)
+            # Mode 0: the link's full speed, deceleration a_s. Mode 1 (directed rates given, n
+            # defined): its speed towards the hitbox u = k_d·σ̇, deceleration B·k_d, contact
+            # speed v_c·k_d/k, the result back in full speed (`hitbox_limits`).
+            modes = 2 if (m > 0 and dist > NORMAL_MIN_DISTANCE and k_full[i] > 0.0) else 1
+            ratio, vc_m, inv_m = 1.0, v_c, inv_as
+            best = -1.0
+            for mode in range(modes):
+                if mode == 1:
+                    kd = -np.inf
+                    for g in range(m):
+                        for e in range(2):
+                            kd = max(kd, -(qx * vecs[g, i, e, 0] + qy * vecs[g, i, e, 1]
+                                           + qz * vecs[g, i, e, 2]) / dist)
+                    kd = max(kd + pad[i], DIRECTED_FLOOR * k_full[i])
+                    ratio = kd / k_full[i]
+                    vc_m = v_c * ratio
+                    inv_m = 1.0 / (path_decel * kd)
+                # The three pieces of S_h (cap: α = v_cap; zero; accel: α = v_n, β = a_h/2),
+                # each C2·u² + C1·u + C0 ≤ 0 in u = v − v_c ≥ 0 (see `fast_link_limits`); −1
+                # where infeasible (C0 > 0).
+                r_cap = r_zero = r_acc = -1.0
+                for piece in range(3):
+                    beta = 0.5 * a_h if piece == 2 else 0.0
+                    va = vc_m + (v_cap if piece == 0 else (v_n if piece == 2 else 0.0))
+                    c0 = va * T_r + (slack + beta * (T_r * T_r))
+                    if c0 > 0.0:
+                        continue
+                    c2 = beta * (inv_m * inv_m) + 0.5 * inv_m
+                    c1 = va * inv_m + (2.0 * beta * inv_m * T_r + T_r)
+                    sq = math.sqrt(max(c1 * c1 - 4.0 * c2 * c0, 0.0))
+                    # The larger root, cancellation-free for each sign of C1 (|C1| + sq is 0
+                    # only where C1 = C0 = 0, and then the root is 0).
+                    hi = abs(c1) + sq
+                    u = c0 * -2.0 / max(hi, 1e-200) if c1 >= 0.0 else hi * (0.5 / c2)
+                    # v = v_c + u, a hair inside (v − shave·(1 + v)): rounding never puts
+                    # S_p(v) above the gap.
+                    v = (u + vc_m) * (1.0 - shave) - shave
+                    if piece == 0:
+                        r_cap = v
+                    elif piece == 1:
+                        r_zero = v
+                    else:
+                        r_acc = v
+                best = max(best, max(max(r_cap, min(r_zero, r_acc)), vc_m) / ratio)
+            out[i, j] = best
 
 
 def fast_link_limits(link_segments: FloatArray, link_radii: FloatArray, prep: PreparedHitboxes,
-                     T_r: float, a_s: float | FloatArray) -> FloatArray:
+                     T_r: float, a_s: float | FloatArray,
+                     directed: DirectedRates | None = None) -> FloatArray:
     """Return the allowed speed (n, H) [m/s] per link × hitbox (pair geometry + limits fused).
 
     The mathematics of `pair_geometry` then `hitbox_limits`, pair by pair in one compiled loop
@@ -338,6 +434,7 @@ def fast_link_limits(link_segments: FloatArray, link_radii: FloatArray, prep: Pr
     - v_c as `closing_model` with T_r and a_s (`separation.contact_link_speed`).
 
     a_s: the stopping deceleration [m/s²], one for every link or one per link (n,).
+    directed: the links' directed rates (`hitbox_limits`), or None: full speed only.
     """
     n = link_segments.shape[0]
     if link_segments.shape != (n, 2, 3) or link_radii.shape != (n,):
@@ -348,7 +445,16 @@ def fast_link_limits(link_segments: FloatArray, link_radii: FloatArray, prep: Pr
         raise ConfigError(f"fast_link_limits: a_s must be one value or one per link ({n},), "
                           f"all > 0 m/s², got {np.asarray(a_s).tolist()}")
     out = np.empty((n, prep.table.shape[0]))
-    _link_limits_kernel(link_segments, link_radii, prep.table, float(T_r), decel, out)
+    if directed is None:
+        _link_limits_kernel(link_segments, link_radii, prep.table, float(T_r), decel,
+                            np.empty((0, n, 2, 3)), np.zeros(n), np.zeros(n), 1.0, out)
+    else:
+        if directed.k.shape != (n,):
+            raise ConfigError(f"fast_link_limits: directed rates for {directed.k.shape[0]} "
+                              f"links, got {n} links")
+        _link_limits_kernel(link_segments, link_radii, prep.table, float(T_r), decel,
+                            directed.vectors, directed.pad, directed.k,
+                            float(directed.path_decel), out)
     return out
 
 

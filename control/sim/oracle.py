@@ -1,6 +1,6 @@
 """The violation oracle: judges a run from MuJoCo contacts and ground truth, never perception.
 
-Three kinds of violation (issue 5), each counted once per episode (its onset):
+Four kinds of violation (issue 5), each counted once per episode (its onset):
 - ``contact-speed``: a contact starts between a moving arm link and a body region at a relative
   speed above the region's allowed contact speed — the impact (normal) component of the
   relative velocity, MuJoCo's approach speed, which the energy balance of ISO/TS 15066 Annex A
@@ -11,7 +11,13 @@ Three kinds of violation (issue 5), each counted once per episode (its onset):
   protective_separation`, the same model as `pairs.required_separation`, with true positions and
   velocities, no sensing inflation, and T_r = decision hold + control period: the reaction time
   of a perfectly informed controller of this cell). Hands and torso may be approached at their
-  contact speed; head and face never.
+  contact speed; head and face never;
+- ``separation-directed``: the same with ISO/TS 15066 §5.5.4's robot term, the link's speed
+  towards the hitbox (max over its axis endpoints of −n·ṗ_e, n the true pair normal, hitbox →
+  link; the full speed where n is undefined): the robot's travel is the full judgement's
+  scaled by directed / full speed, the stopping time and the person's travel unchanged, the
+  contact escape still by the full speed. Judged beside ``separation``, never instead of it
+  (S_p directed ≤ S_p full, so each of its onsets is also a full-speed deficit).
 
 One "arm moving" rule for the scenario suite and the pipeline's simulation node: the arm moves
 when a link's fastest axis point, at the plant's actual joint state (`arm_link_speeds`: MuJoCo's
@@ -40,14 +46,21 @@ from control.safety.hitboxes import (
 )
 from control.safety.limits import link_speeds
 from control.safety.pairs import SafetyParams, closing_model, pair_geometry
-from control.safety.separation import protective_separation
+from control.safety.separation import (
+    closing_time,
+    human_travel,
+    protective_separation,
+    robot_travel,
+)
 from control.sim.person import PersonMotion
 from hri.core.messages import BodyRegion
 from hri.core.skeleton import MIDPOINTS, N_EXTENDED, TIPS
 
 FloatArray = NDArray[np.float64]
 
-ViolationKind = Literal["contact-speed", "head-contact", "separation"]
+ViolationKind = Literal["contact-speed", "head-contact", "separation", "separation-directed"]
+VIOLATION_KINDS: tuple[ViolationKind, ...] = ("contact-speed", "head-contact", "separation",
+                                              "separation-directed")
 MOVING_SPEED = 1e-3
 """Arm point speed [m/s] above which the arm counts as moving."""
 NO_CONTACT_REGIONS = (int(BodyRegion.HEAD), int(BodyRegion.FACE), int(BodyRegion.EYES))
@@ -67,6 +80,17 @@ def arm_link_speeds(robot: Robot, q: FloatArray, qd: FloatArray,
     """
     at = link_segments(robot, q) if segments is None else segments
     return link_speeds(at, link_segments(robot, q + qd * SPEED_PROBE_S), SPEED_PROBE_S)
+
+
+def arm_endpoint_velocities(robot: Robot, q: FloatArray, qd: FloatArray,
+                            segments: FloatArray | None = None) -> FloatArray:
+    """Velocity [m/s] of each link's two axis endpoints at (q, q̇), (dof, 2, 3).
+
+    The same probe as `arm_link_speeds` (whose speeds are these vectors' larger norm).
+    """
+    at = link_segments(robot, q) if segments is None else segments
+    out: FloatArray = (link_segments(robot, q + qd * SPEED_PROBE_S) - at) / SPEED_PROBE_S
+    return out
 
 
 def arm_moving(link_speed: FloatArray | float) -> bool:
@@ -175,6 +199,33 @@ def separation_deficit(link_segments: FloatArray, link_radii: FloatArray,
     return deficit, gap
 
 
+def directed_separation_deficit(link_segments: FloatArray, link_radii: FloatArray,
+                                link_speed: FloatArray, endpoint_velocity: FloatArray,
+                                link_decel: FloatArray, hb: HitboxArrays, params: SafetyParams,
+                                T_r: float, geometry: tuple[FloatArray, FloatArray] | None = None
+                                ) -> FloatArray:
+    """Gap − S_p (n, H) [m] with the robot's speed towards each hitbox (+inf at or below v_c).
+
+    `separation_deficit`'s model with the robot travel scaled by ρ = v_dir/v (module
+    docstring): v_dir = max over the link's endpoints of (−n·ṗ_e)⁺, endpoint_velocity
+    (n, 2, 3) [m/s], n the true normal (hitbox → link); ρ = 1 where n is undefined.
+    """
+    gap, normal = (pair_geometry(link_segments, link_radii, hb) if geometry is None
+                   else geometry)
+    v_n, v_cap, a_h, v_c, margin = closing_model(gap, normal, hb, params)
+    v = link_speed[:, None]
+    toward = np.maximum(-np.einsum("iek,ijk->ije", endpoint_velocity, normal).max(axis=2), 0.0)
+    has_n = np.any(normal != 0.0, axis=-1)
+    ratio = np.where(has_n, np.minimum(toward / np.where(v > 0.0, v, 1.0), 1.0), 1.0)
+    vv = np.maximum(v, v_c)
+    a = link_decel[:, None]
+    t_close: FloatArray = closing_time(vv, v_c, np.full_like(vv, T_r), a)
+    sp = (human_travel(t_close, v_n, v_cap, a_h)
+          + ratio * robot_travel(vv, v_c, np.full_like(vv, T_r), a) + margin)
+    deficit: FloatArray = np.where(v > v_c, gap - sp, np.inf)
+    return deficit
+
+
 @dataclass
 class Oracle:
     """Accumulates violations and the minimum separation over one run."""
@@ -186,19 +237,25 @@ class Oracle:
     min_separation_moving: float = float("inf")
     _in_contact: set[tuple[int, int]] = field(default_factory=set)
     _in_deficit: set[tuple[int, int]] = field(default_factory=set)
+    _in_directed: set[tuple[int, int]] = field(default_factory=set)
 
     def check_separation(self, t: float, link_segments: FloatArray, link_radii: FloatArray,
                          link_speed: FloatArray, link_decel: FloatArray, hb: HitboxArrays,
-                         geometry: tuple[FloatArray, FloatArray] | None = None) -> None:
+                         geometry: tuple[FloatArray, FloatArray] | None = None,
+                         endpoint_velocity: FloatArray | None = None) -> None:
         """Judge the S_p criterion at time t (link_speed: the links' speeds (n,) [m/s]).
 
-        geometry: (gaps, normals) from `pairs.pair_geometry` when already computed.
+        geometry: (gaps, normals) from `pairs.pair_geometry` when already computed;
+        endpoint_velocity: (n, 2, 3) [m/s] the links' endpoint velocities
+        (`arm_endpoint_velocities`): ``separation-directed`` is judged too.
         """
         if not len(hb):
             self._in_deficit.clear()
+            self._in_directed.clear()
             return
         if not arm_moving(link_speed):
             self._in_deficit.clear()
+            self._in_directed.clear()
             if geometry is not None:
                 self.min_separation = min(self.min_separation, float(geometry[0].min()))
             return
@@ -213,6 +270,18 @@ class Oracle:
                 "separation", t, i, j, BodyRegion(int(hb.region[j])).name,
                 float(deficit[i, j])))
         self._in_deficit = now
+        if endpoint_velocity is None:
+            return
+        geo = geometry if geometry is not None else pair_geometry(link_segments, link_radii, hb)
+        directed = directed_separation_deficit(link_segments, link_radii, link_speed,
+                                               endpoint_velocity, link_decel, hb, self.params,
+                                               self.T_r, geo)
+        bad_d = {(int(i), int(j)) for i, j in np.argwhere(directed < 0.0)}
+        for i, j in bad_d - self._in_directed:
+            self.violations.append(Violation(
+                "separation-directed", t, i, j, BodyRegion(int(hb.region[j])).name,
+                float(directed[i, j])))
+        self._in_directed = bad_d
 
     def check_contacts(self, t: float, contacts: list[tuple[int, int, float, float]],
                        regions: NDArray[np.int64]) -> None:

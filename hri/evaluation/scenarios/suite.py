@@ -37,9 +37,11 @@ from control.safety.limits import RULE_NAMES, make_rule
 from control.safety.pairs import SafetyParams, pair_geometry
 from control.sim.oracle import (
     ARM_MOTION,
+    VIOLATION_KINDS,
     Oracle,
     TrueCapsules,
     Violation,
+    arm_endpoint_velocities,
     arm_link_speeds,
     arm_moving,
     true_capsules,
@@ -366,7 +368,8 @@ def run_scenario(spec: ScenarioSpec, controller: str, config: RunConfig | None =
             if g_min < s_max:
                 if arm_moving(v_link):
                     _, a_link = stop_decels(prof, state, pl, T)
-                    oracle.check_separation(t1, seg, radii, v_link, a_link, hb_true, geometry)
+                    oracle.check_separation(t1, seg, radii, v_link, a_link, hb_true, geometry,
+                                            arm_endpoint_velocities(robot, q, sim.qd, seg))
                 else:
                     oracle.check_separation(t1, seg, radii, v_link, v_link + 1.0, hb_true,
                                             geometry)
@@ -413,7 +416,7 @@ def aggregate(results: Sequence[RunResult], controllers: Sequence[str]) -> dict[
     base = sum(r.cycles for r in by.get("unguarded", []))
     out: dict[str, Any] = {}
     for c, rs in by.items():
-        kinds: dict[str, int] = {}
+        kinds: dict[str, int] = dict.fromkeys(VIOLATION_KINDS, 0)
         for r in rs:
             for v in r.violations:
                 kinds[v.kind] = kinds.get(v.kind, 0) + 1
