@@ -10,8 +10,18 @@ import z3
 from proof_budget import prove
 
 from control.motion import model
-from control.proofs import fk_box, joint1d, lever, liveness, mutate, reflected, relative
+from control.proofs import (
+    directed,
+    fk_box,
+    joint1d,
+    lever,
+    liveness,
+    mutate,
+    reflected,
+    relative,
+)
 from control.proofs.obligation import Obligation, TermTransform
+from control.safety import separation as sep
 
 
 def assert_real_counterexample(ob: Obligation) -> None:
@@ -202,3 +212,57 @@ def test_ranking_mutants() -> None:
         return z3.And(v["A"] > 0, v["B"] > 0, v["T"] > 0, v["v_max"] > 0, v["tol"] > 0,
                       v["b"] > 0, 2 * v["b"] <= v["B"])
     assert_real_counterexample(liveness.RANKING_STATE.mutated("params", weak_brake, "weak"))
+
+
+def _directed_separation(contact: str, decel: str) -> TermTransform:
+    """The directed S_p with the contact speed and deceleration from the full rate or k_d."""
+    def transform(_term: Any, v: Mapping[str, Any]) -> Any:
+        sd, vc, k, kd, B = v["sd"], v["v_c"], v["k"], v["kd"], v["B"]
+        vcd = vc if contact == "full" else vc * kd / k
+        a = B * k if decel == "full" else B * kd
+        return v["g"] >= sep.separation_const_speed(kd * sd, vcd, v["v_h"], v["T_r"], a, v["M"])
+    return transform
+
+
+def test_directed_mutants_are_caught() -> None:
+    ob = directed.DIRECTED_STOP_CONST
+    # The mutant helper with the code's terms is the obligation itself: proved.
+    assert prove(ob.mutated("separation", _directed_separation("k_d", "k_d"), "same")
+                 ).result == "proved"
+    # The full contact speed v_c in the directed S_p (not v_c·k_d/k): braking to σ̇ = v_c/k_d
+    # would be charged, so the link reaches the margin still too fast.
+    assert_real_counterexample(ob.mutated("separation", _directed_separation("full", "k_d"),
+                                          "unscaled-contact"))
+    # The full rate's deceleration B·k with the directed speed: a stopping stretch too short.
+    assert_real_counterexample(ob.mutated("separation", _directed_separation("k_d", "full"),
+                                          "full-decel"))
+    # Every addend dropped from S_p is caught but the two subtracted ones (the contact
+    # speed's share of the stopping time and of the braking stretch: S_p only grows).
+    sites = list(mutate.drop_addend_sites(ob.claim().hypothesis("separation")))
+    caught = 0
+    for i in range(len(sites)):
+        result = prove(ob.mutated("separation", mutate.drop_addend(i), f"drop{i}"))
+        caught += result.result == "counterexample"
+    assert len(sites) == 12 and caught == 10, f"{caught} of {len(sites)} addend drops caught"
+    # The accelerating person: a horizon shorter than the stopping time is caught.
+    def short(_t: Any, v: Mapping[str, Any]) -> Any:
+        return v["T"] == v["T_r"]
+    assert_real_counterexample(directed.DIRECTED_STOP_ACCEL.mutated("horizon", short, "short"))
+    # Geometry: a normal that is not a unit vector, a pad that does not cover the deviation.
+    def long_normal(_t: Any, v: Mapping[str, Any]) -> Any:
+        return v["nx"] * v["nx"] + v["ny"] * v["ny"] + v["nz"] * v["nz"] == 4
+    # (its witness distance d = |w| is irrational in general: Z3's rounded value, replayed)
+    result = prove(directed.DIRECTED_PROJECTION.mutated("unit-normal", long_normal, "long"))
+    assert result.result == "counterexample" and result.replay is not None
+    assert result.replay.violated, result.replay
+    assert_real_counterexample(directed.DIRECTED_RATE_PAD.mutated("unit-normal", long_normal,
+                                                                  "long"))
+    def loose_pad(_t: Any, v: Mapping[str, Any]) -> Any:
+        d2 = v["Dx"] * v["Dx"] + v["Dy"] * v["Dy"] + v["Dz"] * v["Dz"]
+        return z3.And(v["pad"] >= 0, d2 <= 4 * v["pad"] * v["pad"])
+    assert_real_counterexample(directed.DIRECTED_RATE_PAD.mutated("deviation", loose_pad,
+                                                                  "loose"))
+    # A link whose minimum along n is not below both endpoints'.
+    def one_end(_t: Any, v: Mapping[str, Any]) -> Any:
+        return v["m_L"] <= v["a0"]
+    assert_real_counterexample(directed.DIRECTED_SUPPORT.mutated("link-min", one_end, "one"))

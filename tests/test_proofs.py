@@ -24,7 +24,8 @@ from hri.cli.prove import prove_and_report
 from hri.core.errors import ConfigError
 
 OURS = ("control.proofs.joint1d", "control.proofs.liveness", "control.proofs.reflected",
-        "control.proofs.relative", "control.proofs.lever", "control.proofs.fk_box")
+        "control.proofs.relative", "control.proofs.lever", "control.proofs.fk_box",
+        "control.proofs.directed")
 
 
 def test_every_builtin_obligation_is_proved() -> None:

@@ -19,6 +19,7 @@ PROVIDERS: tuple[str, ...] = (
     "control.proofs.reflected",
     "control.proofs.relative",
     "control.proofs.lever",
+    "control.proofs.directed",
     "control.proofs.fk_box",
     "control.safety.proofs",
 )
