@@ -10,6 +10,7 @@ from control.arm.kinematics import link_segments
 from control.safety.hitboxes import HitboxArrays
 from control.safety.human_aware import PathState, directed_rates, stop_decels
 from control.safety.pairs import (
+    DirectedRates,
     SafetyParams,
     directed_rate,
     fast_link_limits,
@@ -27,7 +28,11 @@ PARAMS = SafetyParams()
 T, HOLD = 0.004, 1 / 30
 
 
-def _point(rng: np.random.Generator, k: int, sigma: float, sigma_dot: float):  # type: ignore[no-untyped-def]
+Point = tuple[np.ndarray, np.ndarray, PathState, np.ndarray, DirectedRates, np.ndarray]
+
+
+def _point(k: int, sigma: float, sigma_dot: float) -> Point:
+    """(q_a, q_b, state, link decelerations, directed rates, link segments) on segment k."""
     q_a, q_b = PATH.segment(k)
     state = PathState(sigma, sigma_dot)
     lim, prof = PATH.limits[k], PATH.profiles[k]
@@ -55,7 +60,7 @@ def _people(rng: np.random.Generator, seg: np.ndarray, n: int) -> HitboxArrays:
 def test_directed_kernel_equals_reference_and_never_stricter_than_full_speed(
         seed: int, k: int, sigma: float, rate: float, n: int) -> None:
     rng = np.random.default_rng(seed)
-    _, _, _, decels, rates, seg = _point(rng, k, sigma, rate * PATH.limits[k].v)
+    _, _, _, decels, rates, seg = _point(k, sigma, rate * PATH.limits[k].v)
     hb = _people(rng, seg, n)
     T_r = float(rng.uniform(0.01, 0.3))
     gap, normal = pair_geometry(seg, ROBOT.radii, hb)
@@ -70,8 +75,7 @@ def test_directed_kernel_equals_reference_and_never_stricter_than_full_speed(
 
 
 def test_a_link_moving_parallel_to_a_face_is_charged_less_than_one_moving_at_it() -> None:
-    rng = np.random.default_rng(3)
-    _, _, _, decels, rates, seg = _point(rng, 1, 0.4, PATH.limits[1].v)
+    _, _, _, decels, rates, seg = _point(1, 0.4, PATH.limits[1].v)
     tip = seg[-1, 1]
     motion = rates.vectors[0, -1, 1] / np.linalg.norm(rates.vectors[0, -1, 1])
     side = np.cross(motion, [0.0, 0.0, 1.0])
@@ -96,8 +100,7 @@ def test_a_link_moving_parallel_to_a_face_is_charged_less_than_one_moving_at_it(
 
 
 def test_where_the_axes_meet_the_full_speed_applies() -> None:
-    rng = np.random.default_rng(4)
-    _, _, _, decels, rates, seg = _point(rng, 2, 0.5, PATH.limits[2].v)
+    _, _, _, decels, rates, seg = _point(2, 0.5, PATH.limits[2].v)
     mid = 0.5 * (seg[-1, 0] + seg[-1, 1])[None, :]  # a point on the tool link's axis
     hb = HitboxArrays(p0=mid, p1=mid.copy(), radius=np.array([0.05]),
                       region=np.array([int(BodyRegion.HAND)]), v0=np.zeros((1, 3)),
@@ -118,7 +121,7 @@ def test_the_directed_rate_bounds_the_true_approach_over_the_stretch(
     # The projection argument on the real kinematics: along the stopping stretch every link's
     # axis distance to a fixed point falls by at most k_d·Δσ.
     rng = np.random.default_rng(seed)
-    q_a, q_b, state, _, rates, seg = _point(rng, k, sigma, rate * PATH.limits[k].v)
+    q_a, q_b, state, _, rates, seg = _point(k, sigma, rate * PATH.limits[k].v)
     hb = _people(rng, seg, 6)
     gap, normal = pair_geometry(seg, ROBOT.radii, hb)
     kd = directed_rate(normal, rates)

@@ -41,7 +41,8 @@ def binding_pair(scene: SafetyScene, rule: HriRule, params: SafetyParams) -> str
     assert scene.link_decel is not None  # the decider's scenes carry the links' decelerations
     lim = fast_link_limits(scene.link_segments, scene.link_radii,
                            rule.prepared(scene.hitboxes, params),
-                           params.reaction_time(scene.age_s), scene.link_decel)
+                           params.reaction_time(scene.age_s), scene.link_decel,
+                           scene.directed)
     ratio = lim / np.maximum(scene.link_speed_nominal[:, None], 1e-12)
     _, j = np.unravel_index(int(np.argmin(ratio)), ratio.shape)
     region = BodyRegion(int(scene.hitboxes.region[j])).name
