@@ -114,7 +114,8 @@ def test_each_link_brakes_at_its_own_deceleration_and_the_hold_enters_the_reacti
     directed = directed_rates(PATH.profiles[3], got.point.state, PATH.limits[3], T, 1 / 30,
                               k_eff)
     assert scene.directed is not None
-    np.testing.assert_allclose(scene.directed.vectors, directed.vectors, rtol=1e-12)
+    np.testing.assert_allclose(scene.directed.lo, directed.lo, rtol=1e-12)
+    np.testing.assert_allclose(scene.directed.hi, directed.hi, rtol=1e-12)
     ref = hitbox_limits(gap, normal, people, params, T_r, a_s=decels,
                         directed=directed).min(axis=1)
     np.testing.assert_allclose(got.decision.link_speed, ref, rtol=1e-9, atol=1e-9)

@@ -77,7 +77,8 @@ def test_directed_kernel_equals_reference_and_never_stricter_than_full_speed(
 def test_a_link_moving_parallel_to_a_face_is_charged_less_than_one_moving_at_it() -> None:
     _, _, _, decels, rates, seg = _point(1, 0.4, PATH.limits[1].v)
     tip = seg[-1, 1]
-    motion = rates.vectors[0, -1, 1] / np.linalg.norm(rates.vectors[0, -1, 1])
+    jac = PATH.profiles[1].jac[80, -1, 1]  # the tool tip's ∂p/∂σ at σ = 0.4
+    motion = jac / np.linalg.norm(jac)
     side = np.cross(motion, [0.0, 0.0, 1.0])
     side /= np.linalg.norm(side)
     limits = {}

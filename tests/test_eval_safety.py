@@ -10,6 +10,7 @@ import pytest
 
 from control.safety.decider import Decided
 from control.safety.human_aware import PathState
+from control.sim.oracle import VIOLATION_KINDS
 from hri.cli.main import main
 from hri.core.errors import ConfigError
 from hri.evaluation.scenarios.suite import RunResult, aggregate, make_specs, run_scenario
@@ -50,6 +51,12 @@ def test_aggregate_reports_the_issue_keys(dangerous_runs: dict[str, RunResult]) 
     assert out["unguarded"]["cycles_rel_unguarded"] == 1.0
     assert out["unguarded"]["violations"] == 1 and out["hri"]["violations"] == 0
     assert 0.0 < out["hri"]["cycles_rel_unguarded"] < 1.0
+    # Every kind is reported for every controller, the directed judgement beside the full one.
+    for name in ("hri", "unguarded"):
+        assert set(out[name]["violations_by_kind"]) == set(VIOLATION_KINDS)
+    assert out["hri"]["violations_by_kind"]["separation-directed"] == 0
+    unguarded = out["unguarded"]["violations_by_kind"]
+    assert 0 < unguarded["separation-directed"] <= unguarded["separation"]
 
 
 def test_the_task_goes_on_at_full_rate_once_people_leave(

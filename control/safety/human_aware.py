@@ -198,16 +198,40 @@ def directed_rates(profile: SegmentProfile, state: PathState, limits: PathLimits
 
     The stretch runs from σ over the decision's hold and a control cycle at the larger of σ̇
     and the cruise speed, then braking at B_σ (`stop_decels`' stretch plus the hold, during
-    which the cap stands): every grid point whose cell meets it. pad: the largest
-    `SegmentProfile.cell_change` over those cells (see `pairs.DirectedRates`). k_full: (dof,)
-    the links' full rates (`stop_decels`' k_eff).
+    which the cap stands): the box of the endpoint derivatives at every grid point whose cell
+    meets it; pad: the largest `SegmentProfile.cell_change` over those cells (see
+    `pairs.DirectedRates`). k_full: (dof,) the links' full rates (`stop_decels`' k_eff).
     """
     g = profile.sigma.shape[0] - 1
     sd = max(state.sigma_dot, limits.v)
     sigma = min(max(state.sigma, 0.0), 1.0)
     reach = min(1.0, sigma + sd * (T + max(hold_s, 0.0)) + sd * sd / (2.0 * limits.B))
-    lo = min(max(int(sigma * g), 0), g - 1)
-    hi = min(max(int(math.ceil(reach * g)), lo + 1), g)
-    return DirectedRates(vectors=profile.jac[lo:hi + 1],
-                         pad=profile.cell_change[lo:hi].max(axis=0),
-                         k=np.asarray(k_full, dtype=np.float64), path_decel=float(limits.B))
+    first = min(max(int(sigma * g), 0), g - 1)
+    last = min(max(int(math.ceil(reach * g)), first + 1), g)
+    dof = profile.k.shape[1]
+    lo, hi, pad = np.empty((dof, 2, 3)), np.empty((dof, 2, 3)), np.empty(dof)
+    _stretch_box(profile.jac, profile.cell_change, first, last, lo, hi, pad)
+    return DirectedRates(lo=lo, hi=hi, pad=pad, k=np.asarray(k_full, dtype=np.float64),
+                         path_decel=float(limits.B))
+
+
+@compiled
+def _stretch_box(jac: FloatArray, change: FloatArray, first: int, last: int, lo: FloatArray,
+                 hi: FloatArray, pad: FloatArray) -> None:
+    """Box of jac[first..last] (both included) into lo, hi (dof, 2, 3); max change into pad."""
+    dof = jac.shape[1]
+    for d in range(dof):
+        for e in range(2):
+            for a in range(3):
+                x = jac[first, d, e, a]
+                lo[d, e, a] = x
+                hi[d, e, a] = x
+        pad[d] = 0.0
+    for g in range(first + 1, last + 1):
+        for d in range(dof):
+            for e in range(2):
+                for a in range(3):
+                    x = jac[g, d, e, a]
+                    lo[d, e, a] = min(lo[d, e, a], x)
+                    hi[d, e, a] = max(hi[d, e, a], x)
+            pad[d] = max(pad[d], change[g - 1, d])

@@ -84,27 +84,29 @@ class DirectedRates:
 
     ISO/TS 15066 §5.5.4 takes the robot's speed in the direction of the operator. Along a
     joint-space segment q(σ) every link endpoint e moves at ṗ_e = J_e(σ)·σ̇ with J_e = ∂p_e/∂σ
-    [m]. vectors: (m, n, 2, 3) J_e of every link's two axis endpoints at the m ≥ 1 profile grid
-    points of the stopping stretch; pad: (n,) [m] how far J_e may stray from a grid value
-    between grid points (`SegmentProfile.cell_change`); k: (n,) the link's full rate [m], its
-    nominal speed over v_σ (`stop_decels`' k_eff); path_decel: B_σ [1/s²], the braking of σ.
-    With the pair's separating normal n (hitbox → link) the link approaches the hitbox at most
-    at k_d·σ̇, k_d = max over grid points and endpoints of (−n·J_e) + pad, floored at
-    `DIRECTED_FLOOR`·k (`directed_rate`).
+    [m]. lo, hi: (n, 2, 3) the componentwise least and largest J_e of every link's two axis
+    endpoints over the profile grid points of the stopping stretch (a box holding them all);
+    pad: (n,) [m] how far J_e may stray from a grid value between grid points
+    (`SegmentProfile.cell_change`); k: (n,) the link's full rate [m], its nominal speed over
+    v_σ (`stop_decels`' k_eff); path_decel: B_σ [1/s²], the braking of σ. With the pair's
+    separating normal n (hitbox → link) the link approaches the hitbox at most at k_d·σ̇,
+    k_d = max over endpoints of the box's support Σ_axes max(−n_a·lo_a, −n_a·hi_a), plus pad,
+    floored at `DIRECTED_FLOOR`·k (`directed_rate`).
     """
 
-    vectors: FloatArray
+    lo: FloatArray
+    hi: FloatArray
     pad: FloatArray
     k: FloatArray
     path_decel: float
 
     def __post_init__(self) -> None:
-        m = self.vectors.shape[0] if self.vectors.ndim == 4 else 0
         n = self.k.shape[0] if self.k.ndim == 1 else -1
-        if (m < 1 or self.vectors.shape[1:] != (n, 2, 3) or self.pad.shape != (n,)
-                or not self.path_decel > 0.0):
-            raise ConfigError(f"DirectedRates needs vectors (m >= 1, n, 2, 3), pad (n,), k (n,) "
-                              f"and path_decel > 0; got {self.vectors.shape}, "
+        if (self.lo.shape != (n, 2, 3) or self.hi.shape != (n, 2, 3)
+                or self.pad.shape != (n,) or not self.path_decel > 0.0
+                or not np.all(self.lo <= self.hi)):
+            raise ConfigError(f"DirectedRates needs lo <= hi (n, 2, 3), pad (n,), k (n,) and "
+                              f"path_decel > 0; got {self.lo.shape}, {self.hi.shape}, "
                               f"{self.pad.shape}, {self.k.shape}, {self.path_decel}")
 
 
@@ -112,13 +114,15 @@ def directed_rate(normal: FloatArray, directed: DirectedRates) -> FloatArray:
     """k_d (n, H) [m]: the bound on link i's approach to hitbox j per unit σ̇ (reference form).
 
     normal: (n, H, 3) unit normals (`pair_geometry`; zero where undefined → NaN: the rule then
-    charges the full rate). The projection argument: n separates the two convex capsules at
-    the decision, so for any later pose their distance is at least min over the link of n·x
-    minus max over the hitbox of n·y; a rigid link's points move affinely along its axis, so
-    the link's part of that shrinks by at most max over its endpoints of ∫ −n·ṗ_e dt ≤ k_d·Δσ.
+    charges the full rate). The projection argument (`control.proofs.directed`): n separates
+    the two convex capsules at the decision, so for any later pose their distance is at least
+    min over the link of n·x minus max over the hitbox of n·y; a rigid link's points move
+    affinely along its axis, so the link's part of that shrinks by at most max over its
+    endpoints of ∫ −n·ṗ_e dt ≤ k_d·Δσ.
     """
-    approach = -np.einsum("miek,ijk->mije", directed.vectors, normal)
-    kd = approach.max(axis=(0, 3)) + directed.pad[:, None]
+    m = -normal[:, :, None, :]  # (n, H, 1, 3)
+    support = np.maximum(m * directed.lo[:, None], m * directed.hi[:, None]).sum(axis=3)
+    kd = support.max(axis=2) + directed.pad[:, None]
     kd = np.maximum(kd, DIRECTED_FLOOR * directed.k[:, None])
     has_n = np.any(normal != 0.0, axis=-1)
     out: FloatArray = np.where(has_n & (directed.k[:, None] > 0.0), kd, np.nan)
@@ -306,14 +310,16 @@ def prepare(hb: HitboxArrays, params: SafetyParams) -> PreparedHitboxes:
 
 @compiled
 def _link_limits_kernel(seg: FloatArray, radii: FloatArray, tab: FloatArray, T_r: float,
-                        a_s: FloatArray, vecs: FloatArray, pad: FloatArray, k_full: FloatArray,
-                        path_decel: float, out: FloatArray) -> None:
+                        a_s: FloatArray, use_directed: bool, box_lo: FloatArray,
+                        box_hi: FloatArray,
+                        pad: FloatArray, k_full: FloatArray, path_decel: float,
+                        out: FloatArray) -> None:
     """`fast_link_limits` into out (n, H): seg (n, 2, 3), radii (n,), tab (H, 27), a_s (n,).
 
-    vecs (m, n, 2, 3), pad (n,), k_full (n,), path_decel: `DirectedRates` (m = 0: none).
+    box_lo, box_hi (n, 2, 3), pad (n,), k_full (n,), path_decel: `DirectedRates`' lo, hi, pad,
+    k, path_decel (if use_directed).
     """
     n, h = seg.shape[0], tab.shape[0]
-    m = vecs.shape[0]
     near_d, near_v, far_v, shave = (ISO13855_NEAR_DISTANCE, ISO13855_NEAR_SPEED,
                                     ISO13855_FAR_SPEED, ROOT_SHAVE)
     for i in range(n):
@@ -371,16 +377,17 @@ def _link_limits_kernel(seg: FloatArray, radii: FloatArray, tab: FloatArray, T_r
             # Mode 0: the link's full speed, deceleration a_s. Mode 1 (directed rates given, n
             # defined): its speed towards the hitbox u = k_d·σ̇, deceleration B·k_d, contact
             # speed v_c·k_d/k, the result back in full speed (`hitbox_limits`).
-            modes = 2 if (m > 0 and dist > NORMAL_MIN_DISTANCE and k_full[i] > 0.0) else 1
+            modes = 2 if (use_directed and dist > NORMAL_MIN_DISTANCE and k_full[i] > 0.0) else 1
             ratio, vc_m, inv_m = 1.0, v_c, inv_as
             best = -1.0
             for mode in range(modes):
                 if mode == 1:
+                    nx, ny, nz = -qx / dist, -qy / dist, -qz / dist  # −n
                     kd = -np.inf
-                    for g in range(m):
-                        for e in range(2):
-                            kd = max(kd, -(qx * vecs[g, i, e, 0] + qy * vecs[g, i, e, 1]
-                                           + qz * vecs[g, i, e, 2]) / dist)
+                    for e in range(2):
+                        kd = max(kd, max(nx * box_lo[i, e, 0], nx * box_hi[i, e, 0])
+                                 + max(ny * box_lo[i, e, 1], ny * box_hi[i, e, 1])
+                                 + max(nz * box_lo[i, e, 2], nz * box_hi[i, e, 2]))
                     kd = max(kd + pad[i], DIRECTED_FLOOR * k_full[i])
                     ratio = kd / k_full[i]
                     vc_m = v_c * ratio
@@ -446,14 +453,15 @@ def fast_link_limits(link_segments: FloatArray, link_radii: FloatArray, prep: Pr
                           f"all > 0 m/s², got {np.asarray(a_s).tolist()}")
     out = np.empty((n, prep.table.shape[0]))
     if directed is None:
-        _link_limits_kernel(link_segments, link_radii, prep.table, float(T_r), decel,
-                            np.empty((0, n, 2, 3)), np.zeros(n), np.zeros(n), 1.0, out)
+        none = np.zeros((n, 2, 3))
+        _link_limits_kernel(link_segments, link_radii, prep.table, float(T_r), decel, False,
+                            none, none, np.zeros(n), np.zeros(n), 1.0, out)
     else:
         if directed.k.shape != (n,):
             raise ConfigError(f"fast_link_limits: directed rates for {directed.k.shape[0]} "
                               f"links, got {n} links")
-        _link_limits_kernel(link_segments, link_radii, prep.table, float(T_r), decel,
-                            directed.vectors, directed.pad, directed.k,
+        _link_limits_kernel(link_segments, link_radii, prep.table, float(T_r), decel, True,
+                            directed.lo, directed.hi, directed.pad, directed.k,
                             float(directed.path_decel), out)
     return out
 
