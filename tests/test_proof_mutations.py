@@ -262,6 +262,11 @@ def test_directed_mutants_are_caught() -> None:
         return z3.And(v["pad"] >= 0, d2 <= 4 * v["pad"] * v["pad"])
     assert_real_counterexample(directed.DIRECTED_RATE_PAD.mutated("deviation", loose_pad,
                                                                   "loose"))
+    # A box that holds the derivatives from below only (its upper corner forgotten).
+    def lower_only(_t: Any, v: Mapping[str, Any]) -> Any:
+        return z3.And(*[v[f"lo{c}"] <= v[f"J{c}"] for c in "xyz"])
+    assert_real_counterexample(directed.DIRECTED_BOX_SUPPORT.mutated("in-box", lower_only,
+                                                                     "lower-only"))
     # A link whose minimum along n is not below both endpoints'.
     def one_end(_t: Any, v: Mapping[str, Any]) -> Any:
         return v["m_L"] <= v["a0"]

@@ -13,10 +13,14 @@ of −n·∂p_e/∂σ. The argument, in machine-checked steps:
    distance is ≥ min_e n·e′ − max_h n·h′ with n fixed at the decision. At the decision that
    bound equals the axis distance (closest points of convex sets: the link lies in n·x ≥ n·c_L,
    the hitbox in n·y ≤ n·c_H), and the radii subtract from both alike.
-3. `directed-rate-pad`: between profile grid points ∂p_e/∂σ = J_g + δ with |δ| ≤ pad, so
-   −n·∂p_e/∂σ ≤ max_g(−n·J_g) + pad = k_d. Integrating over σ (σ̇ ≥ 0, the path never
-   reverses): each endpoint's n·e′ falls by at most k_d·Δσ — argued, not checked (an
-   integral of a pointwise bound).
+3. `directed-box-support`: every grid value J_g of ∂p_e/∂σ over the stretch lies in the box
+   [lo, hi] (`pairs.DirectedRates`), so −n·J_g ≤ K = Σ_a max(−n_a·lo_a, −n_a·hi_a).
+   `directed-rate-pad`: between grid points ∂p_e/∂σ = J_g + δ with |δ| ≤ pad, so
+   −n·∂p_e/∂σ ≤ K + pad = k_d. Integrating over σ (σ̇ ≥ 0, the path never reverses): each
+   endpoint's n·e′ falls by at most k_d·Δσ — argued, not checked (an integral of a pointwise
+   bound). That |δ| ≤ pad (the largest change between neighbouring grid values over the
+   stretch) is the profile's smoothness premise, as `PROFILE_SLACK` is the full rule's:
+   tested on the kinematics (tests/test_directed.py), not proved.
 4. `directed-stop-before-contact`, `directed-direction-aware`: in σ terms the link's projected
    approach is at most k_d times σ's travel (σ̇ for T_r, then braking at B down to σ̇_c = v_c/k,
    the speed at which the link's FULL speed k·σ̇ is the allowed contact speed). With the code's
@@ -26,8 +30,9 @@ of −n·∂p_e/∂σ. The argument, in machine-checked steps:
    distance does too (steps 1–3), and the link reaches the person, if at all, with full speed
    ≤ v_c, the contact obligations' premise (`ssm-contact-speed`).
 The mutation tests: the full contact speed v_c in the directed S_p (not scaled by k_d/k), the
-full rate's deceleration B·k, a non-unit normal, a pad that does not cover the deviation — each
-gives Z3 a counterexample that the exact replay confirms.
+full rate's deceleration B·k, a non-unit normal, a pad that does not cover the deviation, a
+box support from one corner only — each gives Z3 a counterexample that the exact replay
+confirms.
 """
 
 from __future__ import annotations
@@ -101,7 +106,40 @@ def _replay_support(values: Mapping[str, Fraction], _ob: Obligation | None = Non
                          f"(the endpoints' min − max: {float(ends):.6g})")
 
 
-# Step 3: a grid value plus a bounded deviation, seen along a unit normal.
+# Step 3a: the support of a box along −n.
+BOX_VARS: tuple[str, ...] = (*(f"n{c}" for c in _XYZ), *(f"J{c}" for c in _XYZ),
+                             *(f"lo{c}" for c in _XYZ), *(f"hi{c}" for c in _XYZ))
+
+
+def box_support(n: tuple[Any, Any, Any], lo: tuple[Any, Any, Any],
+                hi: tuple[Any, Any, Any]) -> Any:
+    """Σ_a max(−n_a·lo_a, −n_a·hi_a): the kernel's k_d before the pad (Z3 terms)."""
+    total: Any = 0 * n[0]
+    for a in range(3):
+        x, y = -n[a] * lo[a], -n[a] * hi[a]
+        total = total + z3.If(x >= y, x, y)
+    return total
+
+
+def _box(v: Vars) -> Claim:
+    n, J, lo, hi = _vec(v, "n"), _vec(v, "J"), _vec(v, "lo"), _vec(v, "hi")
+    return Claim(
+        (("in-box", z3.And(*[z3.And(lo[a] <= J[a], J[a] <= hi[a]) for a in range(3)])),),
+        -_dot(n, J) <= box_support(n, lo, hi),
+    )
+
+
+def _replay_box(values: Mapping[str, Fraction], _ob: Obligation | None = None) -> Replay:
+    n = [values[f"n{c}"] for c in _XYZ]
+    J = [values[f"J{c}"] for c in _XYZ]
+    support = sum(max(-a * lo, -a * hi) for a, lo, hi in zip(
+        n, [values[f"lo{c}"] for c in _XYZ], [values[f"hi{c}"] for c in _XYZ], strict=True))
+    rate = -sum(a * b for a, b in zip(n, J, strict=True))
+    return Replay(violated=rate > support,
+                  detail=f"−n·J = {float(rate):.6g} vs the box's support {float(support):.6g}")
+
+
+# Step 3b: a grid value plus a bounded deviation, seen along a unit normal.
 PAD_VARS: tuple[str, ...] = (*(f"n{c}" for c in _XYZ), *(f"J{c}" for c in _XYZ),
                              *(f"D{c}" for c in _XYZ), "K", "pad")
 
@@ -217,6 +255,13 @@ DIRECTED_SUPPORT = Obligation(
     meaning="a rigid link's (and a hitbox axis') extent along n is set by its two endpoints: "
             "the link's approach along −n is at most its faster endpoint's",
 )
+DIRECTED_BOX_SUPPORT = Obligation(
+    name="directed-box-support",
+    statement="lo ≤ J ≤ hi (componentwise) ⟹ −n·J ≤ Σ_a max(−n_a·lo_a, −n_a·hi_a)",
+    variables=BOX_VARS, build=_box, replay=_replay_box,
+    meaning="the kernel's rate towards the hitbox from the box of an endpoint's derivatives "
+            "over the stopping stretch bounds each of them",
+)
 DIRECTED_RATE_PAD = Obligation(
     name="directed-rate-pad",
     statement="|n|² = 1, −n·J ≤ K, pad ≥ 0, |δ|² ≤ pad² ⟹ −n·(J + δ) ≤ K + pad",
@@ -246,5 +291,5 @@ DIRECTED_STOP_ACCEL = Obligation(
 
 def obligations() -> list[Obligation]:
     """Return the directed robot term's obligations, in proof order."""
-    return [DIRECTED_PROJECTION, DIRECTED_SUPPORT, DIRECTED_RATE_PAD, DIRECTED_STOP_CONST,
-            DIRECTED_STOP_ACCEL]
+    return [DIRECTED_PROJECTION, DIRECTED_SUPPORT, DIRECTED_BOX_SUPPORT, DIRECTED_RATE_PAD,
+            DIRECTED_STOP_CONST, DIRECTED_STOP_ACCEL]
