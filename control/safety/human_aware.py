@@ -20,6 +20,11 @@ stretch). With k_eff = max(k_now, k_max/2) the link's nominal speed k_eff·σ̇ 
 a_i = B_σ·k_eff²/k_max make the rules' S_s = v²/(2a_i) equal that distance and their stopping
 time v/a_i ≥ σ̇/B_σ: conservative for every link (`stop_decels`). `control.safety.decider`
 turns these into the speed decision, for the scenario suite and the deployed controller alike.
+
+Directed rates (the ``hri`` rule): the profile also keeps each link endpoint's ∂p_e/∂σ, so a
+link can be charged only its speed towards each hitbox, k_d·σ̇ with k_d the box support of
+those vectors over the stopping stretch along the pair's normal (`directed_rates`,
+`pairs.DirectedRates`, `control.proofs.directed`).
 """
 
 from __future__ import annotations
