@@ -37,9 +37,7 @@ def dangerous_runs() -> dict[str, RunResult]:
 def test_a_person_reaching_in_is_hit_by_the_unguarded_arm_and_not_by_hri(
         dangerous_runs: dict[str, RunResult]) -> None:
     assert dangerous_runs["unguarded"].violations, "the scenario must be dangerous"
-    # The directed rule keeps ISO/TS 15066's S_p with the robot's speed towards each body
-    # part; judged with the link's full speed it may fall short (28 µm at a face here).
-    assert [v for v in dangerous_runs["hri"].violations if v.kind != "separation"] == []
+    assert dangerous_runs["hri"].violations == ()
     assert dangerous_runs["hri"].min_separation_m > dangerous_runs["unguarded"].min_separation_m
     assert dangerous_runs["hri"].cycles > 0.3  # it works, it is not frozen
 
@@ -51,9 +49,7 @@ def test_aggregate_reports_the_issue_keys(dangerous_runs: dict[str, RunResult]) 
                     "stopped_fraction"):
             assert key in out[name]
     assert out["unguarded"]["cycles_rel_unguarded"] == 1.0
-    assert out["unguarded"]["violations"] == 1
-    hri = out["hri"]["violations_by_kind"]
-    assert hri["contact-speed"] == hri["head-contact"] == hri["separation-directed"] == 0
+    assert out["unguarded"]["violations"] == 1 and out["hri"]["violations"] == 0
     assert 0.0 < out["hri"]["cycles_rel_unguarded"] < 1.0
     # Every kind is reported for every controller, the directed judgement beside the full one.
     for name in ("hri", "unguarded"):
