@@ -119,9 +119,9 @@ def test_each_link_brakes_at_its_own_deceleration_and_the_hold_enters_the_reacti
     ref = hitbox_limits(gap, normal, people, params, T_r, a_s=decels,
                         directed=directed).min(axis=1)
     np.testing.assert_allclose(got.decision.link_speed, ref, rtol=1e-9, atol=1e-9)
-    # Charging every link its full speed towards the face is stricter, never looser.
+    # A face allows no contact: its pairs keep S_p with the links' full speed.
     full = hitbox_limits(gap, normal, people, params, T_r, a_s=decels).min(axis=1)
-    assert np.all(full <= ref + 1e-12) and not np.allclose(full, ref, rtol=1e-3)
+    np.testing.assert_array_equal(full, ref)
     # One deceleration for every link (the deployed controller before) is not what it uses.
     one = hitbox_limits(gap, normal, people, params, T_r).min(axis=1)
     assert not np.allclose(one, full, rtol=1e-3)

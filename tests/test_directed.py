@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -74,7 +75,7 @@ def test_directed_kernel_equals_reference_and_never_stricter_than_full_speed(
     assert np.allclose(plain, full, rtol=1e-9, atol=1e-9)
 
 
-def test_a_link_moving_parallel_to_a_face_is_charged_less_than_one_moving_at_it() -> None:
+def test_a_link_moving_parallel_to_a_torso_is_charged_less_than_one_moving_at_it() -> None:
     _, _, _, decels, rates, seg = _point(1, 0.4, PATH.limits[1].v)
     tip = seg[-1, 1]
     jac = PATH.profiles[1].jac[80, -1, 1]  # the tool tip's ∂p/∂σ at σ = 0.4
@@ -83,21 +84,30 @@ def test_a_link_moving_parallel_to_a_face_is_charged_less_than_one_moving_at_it(
     side /= np.linalg.norm(side)
     limits = {}
     for name, where in (("ahead", tip + 0.6 * motion), ("beside", tip + 0.6 * side)):
-        c = where[None, :]
-        face = HitboxArrays(p0=c, p1=c.copy(), radius=np.array([0.1]),
-                            region=np.array([int(BodyRegion.FACE)]), v0=np.zeros((1, 3)),
-                            v1=np.zeros((1, 3)), speed_sigma=np.zeros(1),
-                            measured=np.ones(1, bool), track_id=np.zeros(1, np.int64),
-                            stamp_s=0.0)
-        gap, normal = pair_geometry(seg, ROBOT.radii, face)
-        full = hitbox_limits(gap, normal, face, PARAMS, 0.1, a_s=decels)[-1, 0]
-        directed = hitbox_limits(gap, normal, face, PARAMS, 0.1, a_s=decels,
-                                 directed=rates)[-1, 0]
-        limits[name] = (full, directed)
-    # Straight at the face the link's speed is its speed towards it: (nearly) no gain.
-    assert limits["ahead"][1] <= limits["ahead"][0] * 1.2
+        for region in (BodyRegion.TORSO, BodyRegion.FACE):
+            c = where[None, :]
+            hb = HitboxArrays(p0=c, p1=c.copy(), radius=np.array([0.1]),
+                              region=np.array([int(region)]), v0=np.zeros((1, 3)),
+                              v1=np.zeros((1, 3)), speed_sigma=np.zeros(1),
+                              measured=np.ones(1, bool), track_id=np.zeros(1, np.int64),
+                              stamp_s=0.0)
+            gap, normal = pair_geometry(seg, ROBOT.radii, hb)
+            full = hitbox_limits(gap, normal, hb, PARAMS, 0.1, a_s=decels)[-1, 0]
+            directed = hitbox_limits(gap, normal, hb, PARAMS, 0.1, a_s=decels,
+                                     directed=rates)[-1, 0]
+            fast = fast_link_limits(seg, ROBOT.radii, prepare(hb, PARAMS), 0.1, decels,
+                                    rates)[-1, 0]
+            assert fast == pytest.approx(directed, rel=1e-9)
+            limits[name, region] = (full, directed)
+    # Straight at the torso the link's speed is its speed towards it: (nearly) no gain.
+    ahead, beside = limits["ahead", BodyRegion.TORSO], limits["beside", BodyRegion.TORSO]
+    assert ahead[1] <= ahead[0] * 1.2
     # Beside it the link approaches slowly, so it may move faster.
-    assert limits["beside"][1] > 1.25 * limits["beside"][0]
+    assert beside[1] > 1.25 * beside[0]
+    # A face (no contact allowed) keeps S_p with the link's full speed, wherever it is.
+    for where in ("ahead", "beside"):
+        full, directed = limits[where, BodyRegion.FACE]
+        assert directed == full
 
 
 def test_where_the_axes_meet_the_full_speed_applies() -> None:

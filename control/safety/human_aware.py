@@ -22,9 +22,9 @@ time v/a_i ≥ σ̇/B_σ: conservative for every link (`stop_decels`). `control.
 turns these into the speed decision, for the scenario suite and the deployed controller alike.
 
 Directed rates (the ``hri`` rule): the profile also keeps each link endpoint's ∂p_e/∂σ, so a
-link can be charged only its speed towards each hitbox, k_d·σ̇ with k_d the box support of
-those vectors over the stopping stretch along the pair's normal (`directed_rates`,
-`pairs.DirectedRates`, `control.proofs.directed`).
+link can be charged only its speed towards each hitbox of a region where contact is allowed,
+k_d·σ̇ with k_d the box support of those vectors over the stopping stretch along the pair's
+normal (`directed_rates`, `pairs.DirectedRates`, `control.proofs.directed`).
 """
 
 from __future__ import annotations

@@ -184,7 +184,8 @@ class HriRule(SpeedRule):
     """Ours: per link × hitbox protective separation with body regions and direction.
 
     Direction on both sides: the person's closing speed along the pair's normal and, where
-    the scene has `DirectedRates`, the link's speed towards the hitbox (`pairs.hitbox_limits`).
+    the scene has `DirectedRates` and the body region allows contact, the link's speed
+    towards the hitbox (`pairs.hitbox_limits`; head, face and eyes keep its full speed).
 
     Keeps the per-hitbox constants of the last perception frame (`pairs.prepare`): the
     cycle runs several times per frame. The cache is an optimisation only; results equal

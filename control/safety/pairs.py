@@ -219,10 +219,12 @@ def hitbox_limits(gap: FloatArray, normal: FloatArray, hb: HitboxArrays, params:
     The reference implementation (`closing_model` then `max_link_speed`);
     `fast_link_limits` is the fused hot path of the same mathematics. a_s: the stopping
     deceleration [m/s²], a float or one per point (P,); None: params.stop_decel.
-    directed: the links' directed rates (P = n links): each pair may also move as fast as
-    S_p with the link's speed towards the hitbox allows (`directed_rate`; the larger of the
-    two limits, each sufficient on its own), as a full link speed (the time scale divides it
-    by the full nominal k·v_σ). The contact escape (v ≤ v_c) stays in the full speed.
+    directed: the links' directed rates (P = n links): each pair with a body region where
+    contact is allowed may also move as fast as S_p with the link's speed towards the hitbox
+    allows (`directed_rate`; the larger of the two limits, each sufficient on its own), as a
+    full link speed (the time scale divides it by the full nominal k·v_σ). The contact escape
+    (v ≤ v_c) stays in the full speed. Head, face, eyes and unknown occupancy (no contact
+    allowed) keep the full speed: S_p with the link's full speed, as the oracle judges it.
     """
     v_n, v_cap, a_h, v_c, margin = closing_model(gap, normal, hb, params, T_r, a_s)
     decel = params.stop_decel if a_s is None else np.asarray(a_s, dtype=np.float64)
@@ -234,7 +236,7 @@ def hitbox_limits(gap: FloatArray, normal: FloatArray, hb: HitboxArrays, params:
         return full
     kd = directed_rate(normal, directed)
     k = directed.k[:, None]
-    ok = np.isfinite(kd)
+    ok = np.isfinite(kd) & (params.regions.contact_speeds[hb.region] > 0.0)[None, :]
     kd_safe = np.where(ok, kd, 1.0)
     ratio = np.where(ok, kd_safe / np.where(k > 0.0, k, 1.0), 1.0)
     # In σ terms: travel k_d·(σ̇·T_r + (σ̇² − σ̇_c²)/(2B)), stopping time (σ̇ − σ̇_c)/B, with
@@ -375,9 +377,11 @@ def _link_limits_kernel(seg: FloatArray, radii: FloatArray, tab: FloatArray, T_r
                       (contact - max(v_n, 0.0) - a_h * T_r) / (1.0 + a_h * inv_as), 0.0)
             slack = (tab[j, _MARGIN] - gap)
             # Mode 0: the link's full speed, deceleration a_s. Mode 1 (directed rates given, n
-            # defined): its speed towards the hitbox u = k_d·σ̇, deceleration B·k_d, contact
-            # speed v_c·k_d/k, the result back in full speed (`hitbox_limits`).
-            modes = 2 if (use_directed and dist > NORMAL_MIN_DISTANCE and k_full[i] > 0.0) else 1
+            # defined, a region where contact is allowed): its speed towards the hitbox
+            # u = k_d·σ̇, deceleration B·k_d, contact speed v_c·k_d/k, the result back in full
+            # speed (`hitbox_limits`).
+            modes = 2 if (use_directed and dist > NORMAL_MIN_DISTANCE and k_full[i] > 0.0
+                          and tab[j, _CONTACT] > 0.0) else 1
             ratio, vc_m, inv_m = 1.0, v_c, inv_as
             best = -1.0
             for mode in range(modes):
