@@ -102,7 +102,7 @@ def test_each_link_brakes_at_its_own_deceleration_and_the_hold_enters_the_reacti
     tool = link_segments(PATH.robot, q)[-1, 1]
     people = _face_at(tool + np.array([0.6, 0.0, 0.0]), 0.0)
     got = decider.decide(q, qd, people, 0.06)
-    k_eff, decels = stop_decels(PATH.profiles[3], got.point.state, PATH.limits[3], T)
+    k_eff, decels = stop_decels(PATH.profiles[3], got.point.state, PATH.limits[3], T, 1 / 30)
     scene = got.scene
     np.testing.assert_allclose(scene.link_decel, decels, rtol=1e-12)
     np.testing.assert_allclose(scene.link_speed_nominal, k_eff * PATH.limits[3].v, rtol=1e-12)

@@ -37,7 +37,7 @@ def _point(k: int, sigma: float, sigma_dot: float) -> Point:
     q_a, q_b = PATH.segment(k)
     state = PathState(sigma, sigma_dot)
     lim, prof = PATH.limits[k], PATH.profiles[k]
-    k_eff, decels = stop_decels(prof, state, lim, T)
+    k_eff, decels = stop_decels(prof, state, lim, T, HOLD)
     rates = directed_rates(prof, state, lim, T, HOLD, k_eff)
     seg = link_segments(ROBOT, q_a + sigma * (q_b - q_a))
     return q_a, q_b, state, decels, rates, seg

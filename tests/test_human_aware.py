@@ -129,10 +129,12 @@ def test_compiled_stop_decels_equal_the_profile_reference(k: int, sigma: float,
                                                           frac: float) -> None:
     _, _, lim, prof = _segment(k)
     state = PathState(sigma, frac * lim.v)
-    k_eff, decel = stop_decels(prof, state, lim, T)
-    # The same bound from `SegmentProfile.at` and `max_over` (module docstring).
+    hold = 1 / 30
+    k_eff, decel = stop_decels(prof, state, lim, T, hold)
+    # The same bound from `SegmentProfile.at` and `max_over` (module docstring), the stretch
+    # running over the decision's hold and a cycle before braking.
     sd = max(state.sigma_dot, lim.v)
-    reach = min(1.0, sigma + sd * T + sd * sd / (2.0 * lim.B))
+    reach = min(1.0, sigma + sd * (T + hold) + sd * sd / (2.0 * lim.B))
     k_now = prof.at(sigma)
     k_max = np.maximum(prof.max_over(sigma, reach), k_now) + 1e-9
     ref = np.maximum(k_now, 0.5 * k_max)

@@ -264,7 +264,7 @@ class Decider:
         k = point.segment % self.path.n_segments
         limits, profile = self.path.limits[k], self.path.profiles[k]
         T = self.params.control_period_s
-        k_eff, decels = stop_decels(profile, point.state, limits, T)
+        k_eff, decels = stop_decels(profile, point.state, limits, T, self.params.brake_delay_s)
         directed = (directed_rates(profile, point.state, limits, T, self.params.brake_delay_s,
                                    k_eff) if isinstance(self.rule, HriRule) else None)
         scene = arm_scene(self.path.robot, q, self.path.deltas[k] * limits.v, hitboxes, now_s,

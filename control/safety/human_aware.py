@@ -159,25 +159,29 @@ class SegmentProfile:
 PROFILE_SLACK = 1.02
 
 
-def stop_decels(profile: SegmentProfile, state: PathState, limits: PathLimits, T: float
-                ) -> tuple[FloatArray, FloatArray]:
+def stop_decels(profile: SegmentProfile, state: PathState, limits: PathLimits, T: float,
+                hold_s: float = 0.0) -> tuple[FloatArray, FloatArray]:
     """Per-link (k_eff, a_i): speed per unit σ̇ [m] and guaranteed deceleration [m/s²], (dof,).
 
-    k_max is taken over the worst stopping stretch from σ (a cycle at full acceleration, then
-    braking from the larger of σ̇ and the cruise speed); see the module docstring. The same
-    arithmetic as `SegmentProfile.at` and `max_over`, compiled: it runs every decision.
+    k_max is taken over the worst stopping stretch from σ (the decision's hold hold_s [s],
+    during which its cap stands, and a cycle at the larger of σ̇ and the cruise speed, then
+    braking); see the module docstring. The same arithmetic as `SegmentProfile.at` and
+    `max_over`, compiled: it runs every decision.
     """
     dof = profile.k.shape[1]
     k_eff, decel = np.empty(dof), np.empty(dof)
     _stop_decels(profile.k, float(state.sigma), float(state.sigma_dot), float(limits.v),
-                 float(limits.B), float(T), k_eff, decel)
+                 float(limits.B), float(T) + max(float(hold_s), 0.0), k_eff, decel)
     return k_eff, decel
 
 
 @compiled
 def _stop_decels(k: FloatArray, sigma: float, sigma_dot: float, v: float, B: float, T: float,
                  k_eff: FloatArray, decel: FloatArray) -> None:
-    """`stop_decels` into k_eff, decel (dof,) from the profile's k (G + 1, dof)."""
+    """`stop_decels` into k_eff, decel (dof,) from the profile's k (G + 1, dof).
+
+    T: the stretch's time before braking (the hold and a control cycle) [s].
+    """
     g = k.shape[0] - 1
     sd = max(sigma_dot, v)
     reach = min(1.0, sigma + sd * T + sd * sd / (2.0 * B))

@@ -367,7 +367,7 @@ def run_scenario(spec: ScenarioSpec, controller: str, config: RunConfig | None =
                 oracle.check_contacts(t1, [], truth.region)
             if g_min < s_max:
                 if arm_moving(v_link):
-                    _, a_link = stop_decels(prof, state, pl, T)
+                    _, a_link = stop_decels(prof, state, pl, T, T_dec)
                     oracle.check_separation(t1, seg, radii, v_link, a_link, hb_true, geometry,
                                             arm_endpoint_velocities(robot, q, sim.qd, seg))
                 else:
