@@ -71,7 +71,7 @@ def test_links_stop_within_the_distance_their_deceleration_promises(k: int, sigm
     task = pick_place_task()
     sd = frac * min(lim.v, math.sqrt(2 * lim.B * (1.0 - sigma)))
     state = PathState(sigma, sd)
-    k_eff, decel = stop_decels(prof, state, lim, T)
+    k_eff, decel = stop_decels(prof, state, lim, T, 0.0)  # braked at once: no hold
     v0 = k_eff * sd  # the speed the rules are told (≥ the true one)
     dq = q_b - q_a
     seg0 = link_segments(task.robot, q_a + sigma * dq)

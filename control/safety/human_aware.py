@@ -160,7 +160,7 @@ PROFILE_SLACK = 1.02
 
 
 def stop_decels(profile: SegmentProfile, state: PathState, limits: PathLimits, T: float,
-                hold_s: float = 0.0) -> tuple[FloatArray, FloatArray]:
+                hold_s: float) -> tuple[FloatArray, FloatArray]:
     """Per-link (k_eff, a_i): speed per unit σ̇ [m] and guaranteed deceleration [m/s²], (dof,).
 
     k_max is taken over the worst stopping stretch from σ (the decision's hold hold_s [s],
