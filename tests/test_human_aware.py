@@ -89,6 +89,34 @@ def test_links_stop_within_the_distance_their_deceleration_promises(k: int, sigm
     assert t <= float(np.max(v0 / decel)) + 2 * T
 
 
+@settings(max_examples=30, deadline=None)
+@given(k=st.integers(0, 5), sigma=st.floats(0.0, 0.9), hold=st.floats(0.0, 0.2))
+def test_links_travel_no_further_than_promised_over_the_hold_and_the_brake(
+        k: int, sigma: float, hold: float) -> None:
+    # The decision's cap stands for the hold (and a cycle): the arm may cruise that long before
+    # braking. Every link's travel, by forward kinematics, stays within the rule's reaction
+    # travel k_eff·σ̇·(hold + T) plus its braking distance S_s = v²/(2a).
+    q_a, q_b, lim, prof = _segment(k)
+    task = pick_place_task()
+    state = PathState(sigma, lim.v)
+    k_eff, decel = stop_decels(prof, state, lim, T, hold)
+    v0 = k_eff * lim.v
+    dq = q_b - q_a
+    prev = link_segments(task.robot, q_a + sigma * dq)
+    travel = np.zeros(task.robot.dof)
+    t = 0.0
+    while state.sigma_dot > 0.0 and state.sigma < 1.0:
+        cruise = t < hold + T
+        state = (PathState(state.sigma + lim.v * T, lim.v) if cruise
+                 else advance(state, path_accel(state, lim, 0.0, T), T))
+        t += T
+        seg = link_segments(task.robot, q_a + min(state.sigma, 1.0) * dq)
+        travel += np.linalg.norm(seg - prev, axis=2).max(axis=1)
+        prev = seg
+    # A cycle of slack for the discrete hold and the shortened last brake.
+    assert np.all(travel <= v0 * (hold + T) + v0 ** 2 / (2 * decel) + 2 * v0 * T + 1e-9)
+
+
 def _scene_with(region: BodyRegion, x: float, speed: float, age: float) -> SafetyScene:
     seg = np.array([[[-0.3, 0.0, 1.0], [0.0, 0.0, 1.0]]])
     p = np.array([[x, 0.0, 1.0]])
@@ -135,8 +163,9 @@ def test_compiled_stop_decels_equal_the_profile_reference(k: int, sigma: float,
     # running over the decision's hold and a cycle before braking.
     sd = max(state.sigma_dot, lim.v)
     reach = min(1.0, sigma + sd * (T + hold) + sd * sd / (2.0 * lim.B))
+    react = min(1.0, sigma + sd * (T + hold))
     k_now = prof.at(sigma)
     k_max = np.maximum(prof.max_over(sigma, reach), k_now) + 1e-9
-    ref = np.maximum(k_now, 0.5 * k_max)
+    ref = np.maximum(np.maximum(k_now, prof.max_over(sigma, react)), 0.5 * k_max)
     np.testing.assert_allclose(k_eff, ref, rtol=1e-14, atol=0.0)
     np.testing.assert_allclose(decel, np.maximum(lim.B * ref * ref / k_max, 1e-3), rtol=1e-14)

@@ -16,9 +16,11 @@ holds, so the rules get T_r = perception age + decision hold + control period
 
 Stopping performance per link: braking σ at B_σ moves link i's fastest point by at most
 k_max,i·σ̇²/(2B_σ) in time σ̇/B_σ, where k_i = |∂p_i/∂σ| (m per unit σ, largest over the stopping
-stretch). With k_eff = max(k_now, k_max/2) the link's nominal speed k_eff·σ̇ and deceleration
-a_i = B_σ·k_eff²/k_max make the rules' S_s = v²/(2a_i) equal that distance and their stopping
-time v/a_i ≥ σ̇/B_σ: conservative for every link (`stop_decels`). `control.safety.decider`
+stretch). With k_eff = max(k_now, k_react, k_max/2), k_react the largest k over the reaction
+stretch (the hold and a cycle before braking), the link's nominal speed k_eff·σ̇ bounds its
+travel while the rule has not yet braked it, and the deceleration a_i = B_σ·k_eff²/k_max makes
+the rules' S_s = v²/(2a_i) equal the braking distance and their stopping time v/a_i ≥ σ̇/B_σ
+(k_eff ≤ k_max): conservative for every link (`stop_decels`). `control.safety.decider`
 turns these into the speed decision, for the scenario suite and the deployed controller alike.
 
 Directed rates (the ``hri`` rule): the profile also keeps each link endpoint's ∂p_e/∂σ, so a
@@ -165,8 +167,8 @@ def stop_decels(profile: SegmentProfile, state: PathState, limits: PathLimits, T
 
     k_max is taken over the worst stopping stretch from σ (the decision's hold hold_s [s],
     during which its cap stands, and a cycle at the larger of σ̇ and the cruise speed, then
-    braking); see the module docstring. The same arithmetic as `SegmentProfile.at` and
-    `max_over`, compiled: it runs every decision.
+    braking), k_react over its part before braking; see the module docstring. The same
+    arithmetic as `SegmentProfile.at` and `max_over`, compiled: it runs every decision.
     """
     dof = profile.k.shape[1]
     k_eff, decel = np.empty(dof), np.empty(dof)
@@ -184,19 +186,24 @@ def _stop_decels(k: FloatArray, sigma: float, sigma_dot: float, v: float, B: flo
     """
     g = k.shape[0] - 1
     sd = max(sigma_dot, v)
-    reach = min(1.0, sigma + sd * T + sd * sd / (2.0 * B))
+    react = min(1.0, sigma + sd * T)
+    reach = min(1.0, react + sd * sd / (2.0 * B))
     x = min(max(sigma, 0.0), 1.0) * g  # `SegmentProfile.at(sigma)`
     i = min(int(x), g - 1)
     f = x - i
-    lo = min(max(int(sigma * g), 0), g - 1)  # `SegmentProfile.max_over(sigma, reach)`
+    lo = min(max(int(sigma * g), 0), g - 1)  # `SegmentProfile.max_over(sigma, ...)`
+    mid = min(max(int(math.ceil(react * g)), lo + 1), g)
     hi = min(max(int(math.ceil(reach * g)), lo + 1), g)
     for d in range(k.shape[1]):
         k_now = (1.0 - f) * k[i, d] + f * k[i + 1, d]
         top = k[lo, d]
-        for r in range(lo + 1, hi + 1):
+        for r in range(lo + 1, mid + 1):
+            top = max(top, k[r, d])
+        k_react = top * PROFILE_SLACK
+        for r in range(mid + 1, hi + 1):
             top = max(top, k[r, d])
         k_max = max(top * PROFILE_SLACK, k_now) + 1e-9
-        ke = max(k_now, 0.5 * k_max)
+        ke = max(k_now, k_react, 0.5 * k_max)
         k_eff[d] = ke
         decel[d] = max(B * ke * ke / k_max, MIN_DECEL)
 
