@@ -33,9 +33,10 @@ def test_the_default_is_two_views_at_30_hz_alternating() -> None:
 @needs_videos
 def test_a_cell_configuration_is_measured_as_configured() -> None:
     cfg, hz = bench_config(_args("--config", str(REPO / "configs" / "cell.toml")))
-    # the demo cell: every 6th frame of 60 fps, all four views, the network on all of them,
-    # quarter-size frames
-    assert hz == pytest.approx(10.0) and cfg.perception.every == 6
+    # the demo cell: every 2nd frame of 60 fps, all four views, the networks on all of them
+    # every 3rd frame, quarter-size frames
+    assert hz == pytest.approx(30.0) and cfg.perception.every == 2
+    assert cfg.perception.network_every == 3
     assert cfg.perception.views == ("cam01", "cam02", "cam03", "cam04")
     assert cfg.perception.schedule == "all" and cfg.source.image_scale == 0.25
     over, hz = bench_config(_args("--config", str(REPO / "configs" / "cell.toml"),

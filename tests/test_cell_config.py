@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -18,7 +19,9 @@ def test_sample_cell_toml_is_valid_and_matches_the_demo_defaults() -> None:
     assert cfg.transport.listen == ("tcp/127.0.0.1:7447",)
     assert not cfg.transport.multicast_scouting
     d = CellConfig()
-    assert cfg.perception == d.perception
+    # the defaults are the demo cell's but for the crop precision (unset: the network's)
+    assert cfg.perception.crop_precision == "int8"
+    assert replace(cfg.perception, crop_precision=None) == d.perception
     assert cfg.safety == d.safety
     assert cfg.controller == d.controller
     assert cfg.task == d.task

@@ -60,9 +60,10 @@ def test_the_demo_cell_profile_was_measured_for_the_demo_cells_perception() -> N
     # tools/perception_profile.py --eval ... --e2e results/profile-sources/bench-e2e-loaded.json
     #     --uncertainty per-frame-floor --out control/safety/profiles/demo-cell.json
     assert profile_mismatch(cfg) is None
-    # the network's rate: every 6th frame (the flow needs camera-rate frames: not used)
-    assert load_profile(cfg.safety.profile).source_rate_hz == pytest.approx(60.0 / 6)
-    assert cfg.perception.every == 6 and cfg.perception.network_every == 1
+    # skeletons at 30 Hz, the networks on every 3rd frame (10 Hz), the flow carrying between
+    assert load_profile(cfg.safety.profile).source_rate_hz == pytest.approx(60.0 / 2)
+    assert cfg.perception.every == 2 and cfg.perception.network_every == 3
+    assert cfg.perception.crop_precision == "int8"
 
 
 def test_a_profile_measured_for_other_perception_settings_is_reported() -> None:
@@ -79,11 +80,11 @@ def test_a_profile_measured_for_other_perception_settings_is_reported() -> None:
     fast = dataclasses.replace(base, safety=dataclasses.replace(base.safety,
                                                                 profile=DEFAULT_PROFILE))
     assert profile_mismatch(fast) is not None
-    # the INT8 crop network is noisier than the bf16 one the demo profile was measured with
-    int8 = dataclasses.replace(base, perception=dataclasses.replace(
-        base.perception, crop_precision="int8"))
-    msg = profile_mismatch(int8)
-    assert msg is not None and "int8" in msg and "crop_precision" in msg
+    # the demo cell runs the INT8 crop network: a bf16 one is another stage than the profile's
+    bf16 = dataclasses.replace(base, perception=dataclasses.replace(
+        base.perception, crop_precision="bf16"))
+    msg = profile_mismatch(bf16)
+    assert msg is not None and "int8" in msg and "bf16" in msg and "crop_precision" in msg
 
 
 def test_the_safety_node_calibrates_with_the_cells_profile(tmp_path: Path) -> None:
@@ -114,14 +115,14 @@ def test_eval_cell_refuses_a_cell_without_a_recording(tmp_path: Path) -> None:
 
 @pytest.mark.slow
 def test_eval_cell_runs_the_cells_stage_over_a_bounce_loop() -> None:
-    # 240 ticks of the 100-frame recording at every = 6: 40 frames; the loop reverses at
-    # ticks 100 and 199, and frames up to 0.5 s after each (ticks 102..126 and 204..228:
-    # 5 frames each) are not scored.
+    # 240 ticks of the 100-frame recording at every = 2: 120 frames; the loop reverses at
+    # ticks 100 and 199, and frames up to 0.5 s after each (ticks 100..130 and 200..228:
+    # 16 and 15 frames) are not scored.
     result = evaluate_cell(CELL, ticks=240, settle_s=0.5)
-    assert result["frames"] == 40
-    assert result["scored_frames"] == 30
-    assert result["cell"]["sample_rate_hz"] == pytest.approx(10.0)
-    # at most one crop per view and person on each of the 40 frames
+    assert result["frames"] == 120
+    assert result["scored_frames"] == 89
+    assert result["cell"]["sample_rate_hz"] == pytest.approx(30.0)
+    # the networks on every 3rd frame: at most one crop per view and person on 40 of them
     assert 0 < result["counters"]["crops"] <= 4 * 40
     assert result["cell"]["loops_played"] >= 1
     assert 0 < result["subject_found_frames"] <= result["scored_frames"]

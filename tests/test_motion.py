@@ -418,9 +418,10 @@ def test_a_decimated_cell_runs_without_the_flow_and_refuses_carried_frames() -> 
     from hri.pipeline.config import PerceptionConfig
     from hri.pipeline.nodes.perception import MAX_FLOW_GAP_S, run_options
 
-    assert run_options(PerceptionConfig(), frame_gap_s=1 / 60).config.motion is not None
-    assert run_options(PerceptionConfig(), frame_gap_s=0.1).config.motion is None
-    assert run_options(PerceptionConfig(), frame_gap_s=MAX_FLOW_GAP_S).config.motion is not None
+    each = PerceptionConfig(network_every=1)
+    assert run_options(each, frame_gap_s=1 / 60).config.motion is not None
+    assert run_options(each, frame_gap_s=0.1).config.motion is None
+    assert run_options(each, frame_gap_s=MAX_FLOW_GAP_S).config.motion is not None
     with pytest.raises(ConfigError, match=r"network_every = 6 needs the image-motion stage"):
         run_options(PerceptionConfig(every=6, network_every=6), frame_gap_s=0.1)
     carried = run_options(PerceptionConfig(every=1, network_every=6), frame_gap_s=1 / 60)

@@ -299,7 +299,7 @@ def test_replay_with_depth_guards_the_person_the_pose_stage_misses(stereo_record
         built["perception"].detector = _Blind()
 
     missed = run_replay(cfg, max_frames=24, configure=blind)
-    assert missed.faults["perception_no_subject"] == 4
+    assert missed.faults["perception_no_subject"] == 12  # every 2nd of the 24 frames
     # Nobody perceived, yet the person is guarded: as unknown occupancy, unmeasured.
     assert missed.faults["depth_unexplained_frames"] == 4
     assert missed.decisions["closest_when_slowed"].get("unknown (unmeasured)", 0) > 0

@@ -124,13 +124,15 @@ def test_the_tracking_stage_gets_an_estimator_per_view_on_the_benchmarked_defaul
     from perception.builder import RunOptions
 
     base = RunOptions()
-    opts = run_options(PerceptionConfig(threads=1), frame_gap_s=0.1, n_views=n_views)
+    cell = PerceptionConfig(threads=1)
+    opts = run_options(cell, frame_gap_s=1 / 30, n_views=n_views)
     # a frame's network passes (one per view at most) never share an estimator
     assert opts.workers >= n_views and opts.workers >= base.workers
     assert (opts.backend, opts.precision) == (base.backend, base.precision)
     assert opts.config.image_height == 0  # frames come at the source's scale already
+    # ages count network periods: every network_every-th frame of those 1/30 s apart
     assert opts.config.kalman.max_age_s == pytest.approx(
-        PerceptionConfig().kalman_max_age_gaps * 0.1)
+        max(0.1, cell.kalman_max_age_gaps * cell.network_every / 30))
 
 
 def test_hitboxes_go_out_before_the_heat_map_is_built() -> None:

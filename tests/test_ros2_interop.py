@@ -460,3 +460,6 @@ def test_the_sample_ros2_cell_is_valid() -> None:
     assert cfg.ros2.arm_state and cfg.ros2.joint_names == tuple(PANDA_JOINTS)
     assert cfg.ros2.connect == ("tcp/127.0.0.1:7447",)
     assert cfg.transport.listen == ("tcp/127.0.0.1:7448",)
+    from hri.pipeline.nodes.safety import profile_mismatch
+
+    assert profile_mismatch(cfg) is None  # the demo cell's perception, its profile

@@ -30,7 +30,7 @@ from typing import Any
 from hri.core.errors import ConfigError
 
 DEFAULT_TICKS = 1200
-"""Source frames played by default (20 s of the 60 fps recording: 200 frames at every = 6)."""
+"""Source frames played by default (20 s of the 60 fps recording: 600 frames at every = 2)."""
 DEFAULT_SETTLE_S = 0.5
 """Play time [s] after a loop reversal whose frames are not scored (module docstring)."""
 

@@ -233,15 +233,16 @@ class PerceptionConfig:
     crop_precision: the MoveNet crop network's precision when it differs from the pose
     network's (``int8``: the INT8 model, `perception.pose.movenet`); unset: the same.
 
-    The defaults are the demo cell's (``configs/cell.toml``: 4 views at 10 Hz on quarter-size
-    frames); what the cell does not set comes from the tracking stage's own defaults
-    (`perception.people.PeopleConfig`, `perception.builder.RunOptions`).
+    The defaults are the demo cell's (``configs/cell.toml``: 4 views on quarter-size frames,
+    skeletons at 30 Hz, the networks at 10 Hz), but for ``crop_precision``, which the cell sets
+    to ``int8`` (four views on two cores); what the cell does not set comes from the tracking
+    stage's own defaults (`perception.people.PeopleConfig`, `perception.builder.RunOptions`).
     """
 
     detector: DetectorKind = "people"
     views: tuple[str, ...] = ()
-    every: int = 6
-    network_every: int = 1
+    every: int = 2
+    network_every: int = 3
     input_width: int = 136
     input_height: int = 240
     threads: int = 2

@@ -2,8 +2,8 @@
 
 All nodes talk over zenoh on loopback (lock-step replay, `hri.pipeline.replay`); the tracking
 stage (`perception.people`: pose network, KCF, flow, Kalman) publishes skeletons of all four
-views at the camera's 60 Hz, the network running on every 6th frame (10 Hz) and the image
-motion carrying the frames between; the recording is played forwards and
+views at 30 Hz (every 2nd camera frame), the networks running on every 3rd of those (10 Hz)
+and the image motion carrying the frames between; the recording is played forwards and
 backwards (bounce) for ``frames`` source frames; the run is written to ``hri-demo.rrd``. The
 arm's work is the cell's ``[task]``: by default a planned blocks task (`control.tasks.cycle`).
 """

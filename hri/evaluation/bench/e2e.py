@@ -77,7 +77,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--schedule", choices=("alternate", "all"), default=None,
                         help="the tracking stage's network schedule (default: the cell's; "
                              "alternate, one network pass per frame for two views; the demo "
-                             "cell runs 'all' at 10 Hz)")
+                             "cell runs 'all', the networks at 10 Hz)")
     parser.add_argument("--keypoints", choices=("movenet", "openpose"), default=None,
                         help="the tracking stage's keypoint source (default: the cell's)")
     parser.add_argument("--network-every", type=int, default=None,

@@ -166,7 +166,7 @@ def warm_up(estimators: Sequence[PoseEstimator], cfg: PerceptionConfig) -> None:
 
 
 # The image-motion stage follows keypoints between consecutive camera frames; over a decimated
-# gap (the 10 Hz demo cell: 100 ms) a limb moves beyond the flow's window: the demo cell's left
+# gap (a 10 Hz cell: 100 ms) a limb moves beyond the flow's window: the demo cell's left
 # wrist p95 went from 87 to 238 mm with its displacements fused, so such a cell runs without it.
 MAX_FLOW_GAP_S = 0.04
 
