@@ -38,10 +38,13 @@ def close_cell(rule: str = "hri") -> CellConfig:
 
     The task is the fixed joint-space sweep (``kind = "waypoints"``), not the planned blocks
     task, whose table is beside the arm: the sweep is what makes the unguarded arm hit them.
+    Perception at 10 Hz (every 6th frame): a dropped or late set then ages the data past the
+    limit, which is what these tests inject.
     """
     cfg = CellConfig()
     return replace(cfg, perception=replace(cfg.perception, detector="keypoints2d",
-                                           views=("cam01", "cam03")),
+                                           views=("cam01", "cam03"), every=6,
+                                           network_every=1),
                    robot=replace(cfg.robot, offset_m=(0.7, 0.0, 0.0)),
                    task=replace(cfg.task, kind="waypoints"),
                    safety=replace(cfg.safety, rule=rule))  # type: ignore[arg-type]

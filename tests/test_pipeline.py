@@ -38,12 +38,12 @@ def test_replay_is_deterministic_and_counts_what_it_played() -> None:
     b = run_replay(cfg, max_frames=48)
     assert a.deterministic() == b.deterministic()
     assert a.wallclock and "e2e_latency_ms" in a.wallclock  # measured, not compared
-    assert a.source_frames == 48 and a.frames == 8  # every 6th frame
+    assert a.source_frames == 48 and a.frames == 24  # every 2nd frame
     assert a.control_cycles == round(48 / 60 / cfg.controller.period_s)
     # a result is used from stamp + latency_s on, at the next control period
     assert cfg.replay.latency_s * 1e3 <= a.latency_ms["p50"] <= a.latency_ms["p99"]
     assert a.latency_ms["p99"] <= (cfg.replay.latency_s + cfg.controller.period_s) * 1e3 + 1e-6
-    assert a.skeleton_rate_hz == pytest.approx(8 / 0.8)
+    assert a.skeleton_rate_hz == pytest.approx(24 / 0.8)
     # before the first hitboxes are released the controller has no data and brakes
     assert a.watchdog["no_data"] == round(cfg.replay.latency_s / cfg.controller.period_s)
     assert math.isfinite(a.min_separation_m) and a.violations == 0
@@ -80,7 +80,7 @@ def test_hri_replay_cli_writes_the_summary_json(tmp_path: Path) -> None:
                 "task_cycles", "wallclock"):
         assert key in data
     assert set(data["latency_ms"]) == {"p50", "p99"}
-    assert data["frames"] == 4
+    assert data["frames"] == 12  # every 2nd of the 24
 
 
 @given(st.integers(2, 50), st.integers(0, 10_000), st.sampled_from(["restart", "bounce"]))

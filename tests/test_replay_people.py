@@ -107,8 +107,8 @@ def test_replay_with_reference_reports_one_tracked_subject() -> None:
                                           views=("cam01", "cam03")))
     s = run_replay(cfg, max_frames=36)
     p = s.people
-    assert (p["frames"], p["tracks_started"], p["max_simultaneous"]) == (6, 1, 1)
-    assert p["id_switches"] == 0 and p["subject_found_frames"] == 6
+    assert (p["frames"], p["tracks_started"], p["max_simultaneous"]) == (18, 1, 1)
+    assert p["id_switches"] == 0 and p["subject_found_frames"] == 18
     assert s.violations == 0 and s.robot_base["placement"] == "reference"
 
 
@@ -119,7 +119,7 @@ def test_recording_without_reference_places_the_arm_beside_the_people_perceived(
     assert s.violations is None and "not judged" in s.text()
     assert s.robot_base["placement"] == "perceived"
     assert s.people["max_simultaneous"] == 2 and s.people["tracks_started"] >= 2
-    assert s.people["frames"] == 4 and "id_switches" not in s.people
+    assert s.people["frames"] == 12 and "id_switches" not in s.people
     # beside them, not inside them: the perceived gap stays positive
     assert s.decisions["perceived_gap_m"]["p1"] > 0.0
     bad = replace(cfg, robot=replace(cfg.robot, offset_m=(0.0, 0.0, 0.0)))

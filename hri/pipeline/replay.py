@@ -133,13 +133,21 @@ class Scene:
     source: RecordingSource
     placement: str = "reference"
     """How the base was placed: "reference", "perceived" (no reference) or "fixed"."""
+    _truth: tuple[int, int, HitboxArrays] | None = field(default=None, init=False, repr=False)
 
     def truth(self, t_s: float) -> HitboxArrays | None:
-        """Ground-truth capsules at play time ``t_s``."""
+        """Ground-truth capsules at play time ``t_s``.
+
+        They change only with the recorded frame (and play direction): the capsules of the last
+        frame are kept, so the arm's every control period does not rebuild them.
+        """
         if self.person is None:
             return None
         index, direction = self.timeline.at(t_s)
-        return truth_capsules(self.person, index, t_s, float(direction))
+        if self._truth is None or self._truth[:2] != (index, direction):
+            self._truth = (index, direction,
+                           truth_capsules(self.person, index, t_s, float(direction)))
+        return replace(self._truth[2], stamp_s=t_s)
 
 
 def build_scene(cfg: CellConfig, max_ticks: int | None) -> Scene:

@@ -178,7 +178,10 @@ class SimulationNode:
             if s < 1.0:
                 st.slowed_s += T
         truth = self.truth(now_s) if self.truth is not None else None
-        if truth is not None and len(truth):
+        placed = self.last_truth
+        if (truth is not None and len(truth)
+                and (placed is None or placed.p0 is not truth.p0 or placed.p1 is not truth.p1)):
+            # mocap capsules stay where they were put: place them when they change
             self.sim.set_person_capsules(np.stack([truth.p0, truth.p1], axis=1), truth.radius,
                                          0.5 * (truth.v0 + truth.v1))
         self.last_truth = truth
