@@ -56,6 +56,8 @@ def test_dropped_delayed_reordered_perception_causes_no_violation() -> None:
     unguarded = run_replay(close_cell("unguarded"), max_frames=150)
     assert unguarded.violations >= 1
     assert unguarded.faults["oracle_violations"].get("separation", 0) >= 1
+    # the pipeline's oracle judges the arm's speed towards each capsule too, as the suite's
+    assert unguarded.faults["oracle_violations"].get("separation-directed", 0) >= 1
     injected: dict[str, Any] = {}
 
     def faults(built: dict[str, Any]) -> None:

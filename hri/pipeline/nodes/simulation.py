@@ -35,7 +35,7 @@ from control.motion.multi import ControllerParams, GapCache, cycle, synchronised
 from control.safety.hitboxes import HitboxArrays
 from control.safety.pairs import pair_geometry
 from control.sim import Simulation
-from control.sim.oracle import ARM_MOTION, Oracle, arm_link_speeds
+from control.sim.oracle import ARM_MOTION, Oracle, arm_endpoint_velocities, arm_link_speeds
 from control.tasks.cycle import WaypointCycle
 from hri.core.messages import ArmState, SpeedCommand
 from hri.pipeline.config import ControllerConfig
@@ -201,9 +201,11 @@ class SimulationNode:
             if self.oracle is not None:
                 # The oracle's one "moving" rule: the plant's actual link speeds.
                 speed = arm_link_speeds(self.robot, self.sim.q, self.sim.qd)
-                self.oracle.check_separation(now_s + T, links, self.robot.radii, speed,
-                                             np.full(len(speed), self.oracle.params.stop_decel),
-                                             truth, geometry)
+                # and each link's speed towards each person capsule (`separation-directed`)
+                self.oracle.check_separation(
+                    now_s + T, links, self.robot.radii, speed,
+                    np.full(len(speed), self.oracle.params.stop_decel), truth, geometry,
+                    arm_endpoint_velocities(self.robot, self.sim.q, self.sim.qd))
                 st.oracle = dict(collections.Counter(v.kind for v in self.oracle.violations))
             self._prev_links = links
             hits = [c for c in self.sim.contacts() if c.other == "person"]
