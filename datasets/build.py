@@ -112,8 +112,12 @@ def build_pose2sim(out: Path) -> None:
         "videos": {v: f"videos/{v}.mp4" for v in VIEWS},
         # world = (z, x, y) of the TRC: checked by triangulating the OpenPose keypoints of
         # all four views (median 14 mm from the TRC joints with this permutation).
+        # Video frame i shows TRC row i - 1 (the videos come from a later Pose2Sim release
+        # than the keypoints and the TRC): MoveNet's 2D keypoints on video frame i + 1 lie
+        # closest to the shipped OpenPose file i in all four views (2.44 / 1.75 / 2.04 / 2.08
+        # px against 2.71 / 2.15 / 2.33 / 2.42 on frame i), and OpenPose file i to TRC row i.
         "reference": {"skeleton_trc": "reference/Balancing_for_IK.trc",
-                      "axes_to_world": [2, 0, 1]},
+                      "axes_to_world": [2, 0, 1], "video_frame_offset": -1},
         # Pose2Sim's demo Config.toml says pose_model = 'BODY_25B'. The keypoints were
         # computed on the original 1088-wide frames (two-view triangulation fits better
         # there), so readers rescale them to the 1080-wide cam01/cam02 videos.

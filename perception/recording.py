@@ -107,6 +107,8 @@ class RecordingInfo:
     keypoints2d_model: OpenPoseModel | None = None
     keypoints2d_image_size: Mapping[str, tuple[int, int]] = field(default_factory=dict)
     reference_axes: tuple[int, int, int] = (0, 1, 2)
+    reference_frame_offset: int = 0
+    """Video frame i shows reference row i + this (``reference.video_frame_offset``)."""
 
 
 def _need(meta: Mapping[str, Any], key: str, kind: type | tuple[type, ...], where: Path) -> Any:
@@ -179,6 +181,10 @@ def read_recording_info(path: str | Path) -> RecordingInfo:
     if sorted(axes) != [0, 1, 2]:
         raise InputDataError(f"{meta_path}: reference.axes_to_world {list(axes)}; accepted: a "
                              "permutation of [0, 1, 2]")
+    offset = meta.get("reference", {}).get("video_frame_offset", 0)
+    if not isinstance(offset, int) or isinstance(offset, bool) or abs(offset) > frame_count:
+        raise InputDataError(f"{meta_path}: reference.video_frame_offset {offset!r}; accepted: "
+                             f"an integer of at most the frame count ({frame_count}) either way")
     return RecordingInfo(
         path=root, name=name, fps=fps, frame_count=frame_count, views=views, layout=layout,
         videos=videos, calibration=calibration, licence=str(_need(meta, "licence", str, meta_path)),
@@ -189,6 +195,7 @@ def read_recording_info(path: str | Path) -> RecordingInfo:
         keypoints2d_image_size={v: (int(w), int(h)) for v, (w, h)
                                 in kp_meta.get("image_size", {}).items()},
         reference_axes=(int(axes[0]), int(axes[1]), int(axes[2])),
+        reference_frame_offset=offset,
     )
 
 

@@ -221,3 +221,22 @@ def test_openpose_keypoints_follow_the_subject() -> None:
     body25b = raw[0].coco18("BODY_25B")
     assert coco[0, 0] == pytest.approx((body25b[0, 0] + 0.5) * 1080 / 1088 - 0.5)
     assert rec.read_keypoints2d("cam01", 100) == ()
+
+
+@needs_balancing
+def test_the_reference_row_a_video_frame_shows_is_the_recordings_and_checked(
+        tmp_path: Path) -> None:
+    from hri.evaluation.perception import recorded_frames
+
+    rec = open_recording(BALANCING, views=["cam01"])
+    # the videos are one frame behind the TRC and the keypoint files (datasets/build.py)
+    assert rec.info.reference_frame_offset == -1
+    rows = [(p.frame.frame_index, p.row) for p in recorded_frames(rec, stop=3)]
+    assert rows == [(0, -1), (1, 0), (2, 1)]  # row -1 is not scored
+    root = _copy_recording(tmp_path, views=("cam01",))
+    meta = json.loads((root / "recording.json").read_text())
+    for bad in (0.5, True, "1", 101):
+        meta["reference"]["video_frame_offset"] = bad
+        (root / "recording.json").write_text(json.dumps(meta))
+        with pytest.raises(InputDataError, match=r"reference.video_frame_offset .*accepted"):
+            open_recording(root)

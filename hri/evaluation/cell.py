@@ -46,13 +46,17 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="play time after a loop reversal that is not scored [s]")
 
 
-def played_frames(source: Any, every: int, ticks: int, settle_s: float) -> Iterator[Any]:
+def played_frames(source: Any, every: int, ticks: int, settle_s: float,
+                  offset: int = 0) -> Iterator[Any]:
     """Yield the `PlayedFrame`s perception sees from a `RecordingSource`: every n-th tick.
+
+    offset: the recording's `reference_frame_offset` (video frame i shows reference row
+    i + offset).
 
     A frame is scored unless it lies within settle_s of play time after the play direction or
     position jumped (a bounce reversal or a restart).
     """
-    from hri.evaluation.perception import REFERENCE_FRAME_OFFSET, PlayedFrame
+    from hri.evaluation.perception import PlayedFrame
 
     last_index: int | None = None
     last_direction = 1
@@ -67,7 +71,7 @@ def played_frames(source: Any, every: int, ticks: int, settle_s: float) -> Itera
         last_index, last_direction = index, item.direction
         if item.tick % every:
             continue
-        yield PlayedFrame(item.frame, index + REFERENCE_FRAME_OFFSET, item.direction,
+        yield PlayedFrame(item.frame, index + offset, item.direction,
                           scored=item.frame.stamp_s - jumped_at > settle_s)
 
 
@@ -105,7 +109,9 @@ def evaluate_cell(config_path: Path, ticks: int = DEFAULT_TICKS,
     with PeoplePipeline(src.rig, estimators, options.config,
                         top_down=make_top_down(options)) as pipe:
         result = score(src.recording, pipe, options,
-                       played_frames(src, every, ticks, settle_s), subject="nearest")
+                       played_frames(src, every, ticks, settle_s,
+                                     src.recording.info.reference_frame_offset),
+                       subject="nearest")
     result["views"] = list(src.views)
     result["cell"] = {
         "config": str(config_path), "ticks": ticks, "every": every,

@@ -24,7 +24,6 @@ from numpy.typing import NDArray
 
 from hri.core.errors import InputDataError
 from hri.core.messages import KEYPOINT_NAMES, N_KEYPOINTS
-from hri.evaluation.perception import REFERENCE_FRAME_OFFSET
 from perception.builder import RunOptions, make_estimators, make_top_down
 from perception.motion import FlowNoise, MotionParams
 from perception.people import PeoplePipeline
@@ -78,7 +77,7 @@ def collect(recording: Path, views: Sequence[str] | None, options: RunOptions,
             res = pipe.step(frame)
             if res.subject_id is None or res.subject_id not in res.displacements:
                 continue
-            t1 = frame.frame_index + REFERENCE_FRAME_OFFSET
+            t1 = frame.frame_index + rec.info.reference_frame_offset
             for name, d in res.displacements[res.subject_id].items():
                 t0 = t1 - int(round((d.t1_s - d.t0_s) / period))
                 if not (t0 >= 0 and t1 < len(ref)):

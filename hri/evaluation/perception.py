@@ -2,11 +2,12 @@
 
 MPJPE [mm] of the subject's Kalman-filtered keypoints against the recording's reference TRC on
 the joints both skeletons define (shoulders, elbows, wrists, hips, knees, ankles). Checked facts
-of the Pose2Sim "Balancing" data: the TRC is in metres, 60 Hz like the videos, row i is video
-frame i (triangulating the shipped OpenPose keypoints fits best at offset 0: median 23 mm,
-against 27 mm at ±1 frame), and `recording.json` gives its axis permutation to the calibration's
-world frame. OpenPose's hips are not the reference's hip joint centres, so a systematic
-per-joint offset is expected and reported per joint.
+of the Pose2Sim "Balancing" data: the TRC is in metres, 60 Hz like the videos, row i is the
+shipped OpenPose keypoints' frame i (triangulating them fits best at offset 0: median 23 mm,
+against 27 mm at ±1 frame) but video frame i + 1 (`RecordingInfo.reference_frame_offset`,
+measured in 2D, see datasets/build.py), and `recording.json` gives its axis permutation to the
+calibration's world frame. OpenPose's hips are not the reference's hip joint centres, so a
+systematic per-joint offset is expected and reported per joint.
 """
 
 from __future__ import annotations
@@ -34,7 +35,6 @@ EVAL_JOINTS: tuple[str, ...] = (
     "r_shoulder", "l_shoulder", "r_elbow", "l_elbow", "r_wrist", "l_wrist",
     "r_hip", "l_hip", "r_knee", "l_knee", "r_ankle", "l_ankle",
 )
-REFERENCE_FRAME_OFFSET = 0  # video frame i ↔ TRC row i + offset (measured, see docstring)
 WRONG_PERSON_M = 0.3  # a "subject" this far (median joint error) from the reference is not it
 
 
@@ -43,9 +43,10 @@ class PlayedFrame:
     """One frame handed to the pipeline and how it is scored.
 
     frame: the images and play stamp; row: the reference row it shows (its recorded index +
-    `REFERENCE_FRAME_OFFSET`); direction: +1 played forwards, −1 backwards (a bounce loop: the
-    person's true velocity is the reference's, negated); scored: False for frames that are
-    stepped but not scored (e.g. just after a loop reverses the recorded motion).
+    the recording's `reference_frame_offset`); direction: +1 played forwards, −1 backwards (a
+    bounce loop: the person's true velocity is the reference's, negated); scored: False for
+    frames that are stepped but not scored (e.g. just after a loop reverses the recorded
+    motion).
     """
 
     frame: RigFrame
@@ -76,7 +77,7 @@ def recorded_frames(rec: Recording, start: int = 0, stop: int | None = None
                     ) -> Iterator[PlayedFrame]:
     """Yield the recording's frames [start, stop) once, forwards, every one scored."""
     for frame in rec.frames(start=start, stop=stop):
-        yield PlayedFrame(frame, frame.frame_index + REFERENCE_FRAME_OFFSET)
+        yield PlayedFrame(frame, frame.frame_index + rec.info.reference_frame_offset)
 
 
 def check_reference(rec: Recording) -> None:
@@ -255,7 +256,7 @@ def score(rec: Recording, pipe: PeoplePipeline, options: RunOptions,
         "reader": {"delivered": counters.delivered, "skipped": counters.skipped,
                    "truncated_at": counters.truncated_at, "notes": list(counters.notes)},
         "config": config_json(options),
-        "reference_frame_offset": REFERENCE_FRAME_OFFSET,
+        "reference_frame_offset": rec.info.reference_frame_offset,
     }
 
 
