@@ -299,13 +299,14 @@ class _CarriedTrack(_KeypointTrack, Protocol):
 
 
 def carry_tracks(tracks: Sequence[_CarriedTrack], flows: Mapping[int, KeypointFlow],
-                 min_points: int = 3) -> set[int]:
+                 min_points: int = 3, *, rigid: bool = False) -> set[int]:
     """Move the box tracks the flow followed well, in place of a KCF update.
 
-    A track with at least min_points followed keypoints: those go where the flow put them,
-    the others, the box and KCF's reference corner (so a later KCF update counts only its
-    own motion) by their median displacement. Returns the ids of the tracks moved; the
-    others are left for KCF (then `carry_keypoints`).
+    A track with at least min_points followed keypoints: those go where the flow put them
+    (rigid: they too move by the median, the pose kept as it was last measured), the others,
+    the box and KCF's reference corner (so a later KCF update counts only its own motion) by
+    their median displacement. Returns the ids of the tracks moved; the others are left for
+    KCF (then `carry_keypoints`).
     """
     moved: set[int] = set()
     for t in tracks:
@@ -314,7 +315,8 @@ def carry_tracks(tracks: Sequence[_CarriedTrack], flows: Mapping[int, KeypointFl
             continue
         d = np.median(flow.end_px[flow.ok] - flow.start_px[flow.ok], axis=0)
         dx, dy = float(d[0]), float(d[1])
-        t.keypoints_px = np.where(flow.ok[:, None], flow.end_px, t.keypoints_px + d)
+        t.keypoints_px = t.keypoints_px + d if rigid \
+            else np.where(flow.ok[:, None], flow.end_px, t.keypoints_px + d)
         x0, y0, x1, y1 = t.box
         t.box = (x0 + dx, y0 + dy, x1 + dx, y1 + dy)
         t.kcf_xy = (t.kcf_xy[0] + dx, t.kcf_xy[1] + dy)

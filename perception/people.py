@@ -598,8 +598,10 @@ class PeoplePipeline:
         crop that fails (the network raises, the box left the image, too few keypoints) is
         counted and skipped: its track rides on KCF. Between network frames neither runs on a
         tracked view: the flow carries the tracks it followed well, KCF the others; on every
-        frame the keypoints the flow followed replace KCF's box shift. follow: fills flows
-        (run by this thread while the workers run).
+        frame the keypoints the flow followed replace KCF's box shift. Only the boxes a 3D
+        track claims (the crop targets) are carried keypoint by keypoint; the others keep
+        their pose and move by the median flow or KCF. follow: fills flows (run by this
+        thread while the workers run).
         """
         pose_jobs = [(name, None) for v, name in enumerate(self.views)
                      if not self.trackers[name].tracks
@@ -611,6 +613,15 @@ class PeoplePipeline:
         moved: dict[str, set[int]] = {v: set() for v in self.views}
         flow_moved: dict[str, set[int]] = {v: set() for v in self.views}
 
+        def claimed(name: str) -> dict[int, KeypointFlow] | None:
+            # keypoint by keypoint the flow carries only the boxes a 3D track claims; one no
+            # track claims moves rigidly (flow chained over many frames drifts its keypoints
+            # apart, and the views' poses of a new person then miss the epipolar gate)
+            if name not in flows:
+                return None
+            ids = self._crop_targets.get(name, set())
+            return {i: f for i, f in flows[name].items() if i in ids}
+
         def carry_others() -> None:
             follow()
             for name in self.views:
@@ -619,9 +630,12 @@ class PeoplePipeline:
                 t0 = self._clock()
                 tr = self.trackers[name]
                 moved[name] = {t.track_id for t in tr.tracks} - cropped[name]
-                if not network_frame and name in flows:
+                own = claimed(name)
+                if not network_frame and own is not None:
                     others = [t for t in tr.tracks if t.track_id in moved[name]]
-                    flow_moved[name] = carry_tracks(others, flows[name])
+                    flow_moved[name] = carry_tracks(
+                        [t for t in others if t.track_id in own], own) | carry_tracks(
+                        [t for t in others if t.track_id not in own], flows[name], rigid=True)
                     for t in others:
                         if t.track_id in flow_moved[name]:
                             t.fresh = False
@@ -657,7 +671,7 @@ class PeoplePipeline:
                 stale = {t.track_id for t in tr.tracks if not t.fresh} - moved[name]
             self._counters["kcf_updates"] += tr.carry(img, stale)
             stages["tracking"] += 1e3 * (self._clock() - t1)
-            observations.append(_view_observations(tr, flows.get(name), flow_moved[name]))
+            observations.append(_view_observations(tr, claimed(name), flow_moved[name]))
         return observations, [name for name, _ in pose_jobs]
 
     def _run_jobs(self, images: Mapping[str, NDArray[np.uint8]],

@@ -390,6 +390,36 @@ def test_between_network_frames_the_flow_carries_keypoints_at_camera_rate(profil
         replace(cfg, network_every=0)
 
 
+def test_boxes_no_3d_track_claims_keep_their_pose() -> None:
+    """Before the two views' poses of the Balancing subject are grouped (cam02 + cam03: the
+    finder's poses start just outside the epipolar gate), their boxes ride on KCF; the flow
+    must not move their keypoints one by one (chained over many frames it drifted them apart,
+    12.7 to 26.7 px of epipolar cost in 19 frames, and the subject was found 52 frames late)."""
+    from perception.builder import RunOptions, make_estimators, make_top_down
+    from perception.people import PeoplePipeline
+    from perception.recording import open_recording
+
+    rec = open_recording(ROOT / "datasets" / "pose2sim_balancing", views=("cam02", "cam03"))
+    opts = RunOptions(threads=1, workers=2)
+    checked = 0
+    with PeoplePipeline(rec.rig, make_estimators(opts), opts.config,
+                        top_down=make_top_down(opts)) as pipe:
+        assert pipe.motion is not None
+        first: dict[tuple[str, int], np.ndarray] = {}
+        for f in rec.frames(stop=8):
+            pipe.step(f)
+            if pipe.people.tracks:
+                break
+            for view, tr in pipe.trackers.items():
+                for t in tr.tracks:
+                    kp0 = first.setdefault((view, t.track_id), t.keypoints_px.copy())
+                    d = (t.keypoints_px - kp0)[np.isfinite(kp0).all(axis=1)]
+                    np.testing.assert_allclose(d, np.broadcast_to(d[0], d.shape), atol=1e-6)
+                    checked += int(f.frame_index > 0)
+    assert checked >= 6  # boxes of both views followed over several frames
+    assert pipe.motion.counters["followed"] > 0  # the flow ran (displacements measured)
+
+
 def test_tracks_the_flow_moved_are_left_to_it_by_kcf() -> None:
     from perception.tracking import ViewTracker
 
@@ -408,6 +438,13 @@ def test_tracks_the_flow_moved_are_left_to_it_by_kcf() -> None:
     assert tr.predict(_bgr(_shift(_texture(rng), 2.0, -1.0)), moved={t.track_id}) == 0
     few = KeypointFlow(kp, kp, np.arange(18) < 2, np.zeros((18, 2)), 0.0, 0.1)
     assert carry_tracks(tr.tracks, {t.track_id: few}) == set()
+    # rigid: the pose is kept, every keypoint moves by the followed ones' median
+    start = t.keypoints_px.copy()
+    end = start + [1.0, 3.0]
+    end[:3] += [[5.0, 0.0], [-4.0, 2.0], [0.0, 9.0]]  # three keypoints followed elsewhere
+    spread = KeypointFlow(start, end, np.arange(18) < 12, np.zeros((18, 2)), 0.1, 0.2)
+    assert carry_tracks(tr.tracks, {t.track_id: spread}, rigid=True) == {t.track_id}
+    np.testing.assert_allclose(t.keypoints_px, start + [1.0, 3.0])
 
 
 def test_a_decimated_cell_runs_without_the_flow_and_refuses_carried_frames() -> None:
