@@ -1,9 +1,9 @@
 """Multi-view triangulation of 2D keypoints into world points, with outlier views rejected.
 
-Weighted DLT (weights = keypoint confidences) on undistorted normalised image points, vectorised
-over keypoints; with three or more views every pair of views is tried as a minimal model and
-the largest set of views agreeing within a reprojection threshold is refitted (exhaustive
-RANSAC: at most 6 pairs for 4 views). Each point gets a covariance from the projection
+Weighted DLT (keypoint confidences as information weights) on undistorted normalised image
+points, vectorised over keypoints; with three or more views every pair of views is tried as a
+minimal model and the largest set of views agreeing within a reprojection threshold is refitted
+(exhaustive RANSAC: at most 6 pairs for 4 views). Each point gets a covariance from the projection
 Jacobian and a pixel-noise model inflated by the reprojection residuals. NaN keypoints are
 missing observations: a point with fewer than two inlier views is invalid, never NaN-valued.
 """
@@ -78,14 +78,17 @@ def _extrinsics(cameras: Sequence[CameraModel]) -> FloatArray:
 def _dlt(Rt: FloatArray, xy: FloatArray, w: FloatArray) -> FloatArray:
     """Weighted DLT: Rt (V, 3, 4), xy (V, K, 2) normalised, w (V, K) ≥ 0 → X (K, 3).
 
-    Rows of a view with weight 0 vanish; points with fewer than 2 weighted views come out
+    w is an information weight (inverse variance, as in `_covariance`): each view's rows are
+    scaled by √w, so its squared algebraic residual counts w times. Rows of a view with
+    weight 0 vanish; points with fewer than 2 weighted views come out
     as garbage and must be masked by the caller.
     """
     xy0 = np.nan_to_num(xy)
     # rows: x·P3 − P1 and y·P3 − P2, each (V, K, 4)
     r1 = xy0[..., 0:1] * Rt[:, None, 2, :] - Rt[:, None, 0, :]
     r2 = xy0[..., 1:2] * Rt[:, None, 2, :] - Rt[:, None, 1, :]
-    A = np.concatenate([r1, r2], axis=0) * np.concatenate([w, w], axis=0)[..., None]
+    sw = np.sqrt(np.maximum(w, 0.0))
+    A = np.concatenate([r1, r2], axis=0) * np.concatenate([sw, sw], axis=0)[..., None]
     A = np.transpose(A, (1, 0, 2))  # (K, 2V, 4)
     _, _, vt = np.linalg.svd(A)
     X = vt[:, -1, :]

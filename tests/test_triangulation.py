@@ -121,3 +121,36 @@ def test_shape_errors_are_named() -> None:
         triangulate(cams[:1], np.zeros((1, 5, 2)), np.ones((1, 5)))
     with pytest.raises(InputDataError, match="max_reproj_px is -1"):
         TriangulationParams(max_reproj_px=-1)
+
+
+def test_confidence_is_an_information_weight() -> None:
+    """A view's confidence weighs its squared pixel residual (as the covariance assumes).
+
+    One of three views is off by 5 px: the point must sit at the minimiser of the
+    confidence-weighted squared reprojection errors (within the DLT's algebraic-vs-pixel
+    difference), and a lower confidence of that view must pull the point towards the others.
+    """
+    cams = ring(3, dist=False)
+    p = np.array([0.1, -0.2, 1.0])
+    uv = observe(cams, p[None])
+    uv[0, 0] += [4.0, -3.0]
+    prm = TriangulationParams(max_reproj_px=50)
+
+    def weighted_optimum(w: np.ndarray) -> np.ndarray:
+        x = p.copy()
+        for _ in range(20):  # Gauss-Newton with a numerical Jacobian
+            def r(y: np.ndarray) -> np.ndarray:
+                return np.concatenate([np.sqrt(w[v]) * (c.project(y[None])[0] - uv[v, 0])
+                                       for v, c in enumerate(cams)])
+            J = np.stack([(r(x + e) - r(x - e)) / 2e-7 for e in np.eye(3) * 1e-7], axis=1)
+            x = x - np.linalg.lstsq(J, r(x), rcond=None)[0]
+        return x
+
+    errors = []
+    for w0 in (1.0, 0.25):
+        w = np.array([w0, 1.0, 1.0])
+        res = triangulate(cams, uv, w[:, None], prm)
+        assert res.valid[0]
+        assert np.linalg.norm(res.points[0] - weighted_optimum(w)) < 1.5e-3
+        errors.append(np.linalg.norm(res.points[0] - p))
+    assert errors[1] < 0.8 * errors[0]
