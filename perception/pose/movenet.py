@@ -53,7 +53,7 @@ COCO18_OF_MOVENET: Final[tuple[CocoPart, ...]] = (
     P.R_ELBOW, P.L_WRIST, P.R_WRIST, P.L_HIP, P.R_HIP, P.L_KNEE, P.R_KNEE, P.L_ANKLE,
     P.R_ANKLE,
 )
-CROP_SCALE: Final = 1.25  # square side / the long side of the person's keypoint box
+CROP_SCALE: Final = 1.15  # square side / the long side of the person's keypoint box
 
 
 @dataclass(frozen=True)
