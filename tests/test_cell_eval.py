@@ -117,10 +117,11 @@ def test_eval_cell_refuses_a_cell_without_a_recording(tmp_path: Path) -> None:
 def test_eval_cell_runs_the_cells_stage_over_a_bounce_loop() -> None:
     # 240 ticks of the 100-frame recording at every = 2: 120 frames; the loop reverses at
     # ticks 100 and 199, and frames up to 0.5 s after each (ticks 100..130 and 200..228:
-    # 16 and 15 frames) are not scored.
+    # 16 and 15 frames) are not scored, nor the two showing video frame 0 (ticks 0 and 198),
+    # which has no reference row (the videos are one frame behind the TRC).
     result = evaluate_cell(CELL, ticks=240, settle_s=0.5)
     assert result["frames"] == 120
-    assert result["scored_frames"] == 89
+    assert result["scored_frames"] == 87
     assert result["cell"]["sample_rate_hz"] == pytest.approx(30.0)
     # the networks on every 3rd frame: at most one crop per view and person on 40 of them
     assert 0 < result["counters"]["crops"] <= 4 * 40
