@@ -123,7 +123,8 @@ def build_pose2sim(out: Path) -> None:
         # there), so readers rescale them to the 1080-wide cam01/cam02 videos.
         "keypoints2d": {"format": "openpose-json", "model": "BODY_25B",
                         "image_size": {v: [1088, 1920] for v in VIEWS},
-                        "dirs": {v: f"keypoints2d/{v}" for v in VIEWS}},
+                        "dirs": {v: f"keypoints2d/{v}" for v in VIEWS},
+                        "video_frame_offset": -1},
         "licence": "BSD-3-Clause (Pose2Sim, Copyright (c) 2022 perfanalytics), see LICENSE",
         "source": {
             "videos": "pose2sim==0.10.49 Pose2Sim/Demo_SinglePerson/videos/",

@@ -109,6 +109,8 @@ class RecordingInfo:
     reference_axes: tuple[int, int, int] = (0, 1, 2)
     reference_frame_offset: int = 0
     """Video frame i shows reference row i + this (``reference.video_frame_offset``)."""
+    keypoints2d_frame_offset: int = 0
+    """Video frame i has keypoint file i + this (``keypoints2d.video_frame_offset``)."""
 
 
 def _need(meta: Mapping[str, Any], key: str, kind: type | tuple[type, ...], where: Path) -> Any:
@@ -181,10 +183,8 @@ def read_recording_info(path: str | Path) -> RecordingInfo:
     if sorted(axes) != [0, 1, 2]:
         raise InputDataError(f"{meta_path}: reference.axes_to_world {list(axes)}; accepted: a "
                              "permutation of [0, 1, 2]")
-    offset = meta.get("reference", {}).get("video_frame_offset", 0)
-    if not isinstance(offset, int) or isinstance(offset, bool) or abs(offset) > frame_count:
-        raise InputDataError(f"{meta_path}: reference.video_frame_offset {offset!r}; accepted: "
-                             f"an integer of at most the frame count ({frame_count}) either way")
+    offset = _frame_offset(meta, "reference", frame_count, meta_path)
+    kp_offset = _frame_offset(meta, "keypoints2d", frame_count, meta_path)
     return RecordingInfo(
         path=root, name=name, fps=fps, frame_count=frame_count, views=views, layout=layout,
         videos=videos, calibration=calibration, licence=str(_need(meta, "licence", str, meta_path)),
@@ -196,7 +196,17 @@ def read_recording_info(path: str | Path) -> RecordingInfo:
                                 in kp_meta.get("image_size", {}).items()},
         reference_axes=(int(axes[0]), int(axes[1]), int(axes[2])),
         reference_frame_offset=offset,
+        keypoints2d_frame_offset=kp_offset,
     )
+
+
+def _frame_offset(meta: Mapping[str, Any], section: str, frame_count: int, where: Path) -> int:
+    """``section.video_frame_offset`` of recording.json: which of its frames video frame i shows."""
+    offset = meta.get(section, {}).get("video_frame_offset", 0)
+    if not isinstance(offset, int) or isinstance(offset, bool) or abs(offset) > frame_count:
+        raise InputDataError(f"{where}: {section}.video_frame_offset {offset!r}; accepted: an "
+                             f"integer of at most the frame count ({frame_count}) either way")
+    return offset
 
 
 class _Video:

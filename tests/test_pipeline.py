@@ -43,9 +43,15 @@ def test_replay_is_deterministic_and_counts_what_it_played() -> None:
     # a result is used from stamp + latency_s on, at the next control period
     assert cfg.replay.latency_s * 1e3 <= a.latency_ms["p50"] <= a.latency_ms["p99"]
     assert a.latency_ms["p99"] <= (cfg.replay.latency_s + cfg.controller.period_s) * 1e3 + 1e-6
-    assert a.skeleton_rate_hz == pytest.approx(24 / 0.8)
-    # before the first hitboxes are released the controller has no data and brakes
-    assert a.watchdog["no_data"] == round(cfg.replay.latency_s / cfg.controller.period_s)
+    # video frame 0 has no keypoint file (the videos are a frame behind them): no data
+    assert a.faults["perception_failures"] == 1
+    with_subject = a.frames - a.faults["perception_no_subject"]
+    assert 20 <= with_subject < a.frames
+    assert a.skeleton_rate_hz == pytest.approx(with_subject / 0.8)
+    # before the first hitboxes are released the controller has no data and brakes: they
+    # come from video frame 2 (frame 0 has none), latency_s after it
+    assert a.watchdog["no_data"] == math.ceil((2 / 60 + cfg.replay.latency_s)
+                                              / cfg.controller.period_s)
     assert math.isfinite(a.min_separation_m) and a.violations == 0
 
 

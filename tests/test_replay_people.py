@@ -108,7 +108,8 @@ def test_replay_with_reference_reports_one_tracked_subject() -> None:
     s = run_replay(cfg, max_frames=36)
     p = s.people
     assert (p["frames"], p["tracks_started"], p["max_simultaneous"]) == (18, 1, 1)
-    assert p["id_switches"] == 0 and p["subject_found_frames"] == 18
+    # video frame 0 has no keypoint file (the videos are a frame behind them)
+    assert p["id_switches"] == 0 and p["subject_found_frames"] == 17
     assert s.violations == 0 and s.robot_base["placement"] == "reference"
 
 

@@ -52,8 +52,11 @@ def test_replay_recording_has_cameras_cell_and_series(tmp_path: Path) -> None:
     assert rows["/world/separation"] == n
     # latency is logged once the first perception result is in use
     assert 0 < rows["/series/latency_ms"] < n
-    # fed by zenoh: every hitbox set and arm state the nodes published
-    assert rows["/world/people/envelopes"] == summary.frames
+    # fed by zenoh: every hitbox set and arm state the nodes published (video frame 0 has no
+    # keypoint file: nothing is published for it)
+    published = summary.frames - summary.faults["perception_failures"]
+    assert summary.faults["perception_failures"] == 1
+    assert rows["/world/people/envelopes"] == published
     # in-process, per perception frame: the people at their measured size, 2D limbs
     assert rows["/world/people/hitboxes"] == summary.frames
     assert rows["/cameras/cam01/limbs"] == summary.frames
@@ -74,8 +77,10 @@ def _radii(path: Path, entity: str) -> np.ndarray:
     store = rc.RrdReader(str(path)).stream().collect()
     out = []
     for chunk in store.stream().to_chunks():
-        if str(chunk.entity_path) == entity:
-            column = chunk.to_record_batch().column("Capsules3D:radii")
+        batch = chunk.to_record_batch()
+        # a frame without people (the first, which has no keypoint file) logs no radii
+        if str(chunk.entity_path) == entity and "Capsules3D:radii" in batch.schema.names:
+            column = batch.column("Capsules3D:radii")
             out += [np.asarray(v, dtype=np.float64) for v in column.to_pylist() if v]
     return np.concatenate(out) if out else np.zeros(0)
 

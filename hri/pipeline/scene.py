@@ -32,6 +32,8 @@ class ReferencePerson:
     keypoints: FloatArray
     valid: NDArray[np.bool_]
     fps: float
+    frame_offset: int = 0
+    """Video frame i shows row i + this (`RecordingInfo.reference_frame_offset`)."""
 
     @property
     def n_frames(self) -> int:
@@ -40,11 +42,12 @@ class ReferencePerson:
 
     def skeleton(self, frame_index: int, stamp_s: float, velocity_sign: float = 1.0
                  ) -> Skeleton3D:
-        """Return the person at one recorded frame as a certain skeleton (tiny covariance).
+        """Return the person video frame ``frame_index`` shows, as a certain skeleton.
 
-        velocity_sign: −1 when the source plays the recording backwards (bounce loop).
+        The covariance is tiny; the row is ``frame_index + frame_offset``. velocity_sign: −1
+        when the source plays the recording backwards (bounce loop).
         """
-        i = int(np.clip(frame_index, 0, self.n_frames - 1))
+        i = int(np.clip(frame_index + self.frame_offset, 0, self.n_frames - 1))
         j = min(i + 1, self.n_frames - 1)
         k = max(j - 1, 0)
         vel = (self.keypoints[j] - self.keypoints[k]) * self.fps * velocity_sign
@@ -73,7 +76,8 @@ def reference_person(recording: Recording) -> ReferencePerson:
     if not valid.any() or not np.all(np.isfinite(kp)):
         raise InputDataError(f"recording {recording.info.name!r}: the reference skeleton has no "
                              "finite COCO-18 markers")
-    return ReferencePerson(keypoints=kp, valid=valid, fps=recording.info.fps)
+    return ReferencePerson(keypoints=kp, valid=valid, fps=recording.info.fps,
+                           frame_offset=recording.info.reference_frame_offset)
 
 
 # Ground-truth capsules: body sizes only, no perception uncertainty to cover.

@@ -98,10 +98,22 @@ class RecordedDetector(Detector):
         self._scale = image_scale
 
     def detect(self, item: SourceItem) -> dict[str, ViewKeypoints]:
-        """Read the OpenPose JSON of each view at the item's recorded frame index."""
+        """Read each view's OpenPose JSON for the item's video frame.
+
+        The file that frame shows: its index + `RecordingInfo.keypoints2d_frame_offset`. A
+        video frame no file covers has no data (InputDataError: nothing is published, so the
+        controller brakes), not an empty room.
+        """
         out: dict[str, ViewKeypoints] = {}
+        info = self._recording.info
+        index = item.frame.frame_index + info.keypoints2d_frame_offset
+        if not 0 <= index < info.frame_count:
+            raise InputDataError(
+                f"video frame {item.frame.frame_index} has no keypoint file (the keypoints "
+                f"cover video frames {-info.keypoints2d_frame_offset}.."
+                f"{info.frame_count - 1 - info.keypoints2d_frame_offset})")
         for name in item.frame.views:
-            people = self._recording.read_keypoints2d(name, item.frame.frame_index)
+            people = self._recording.read_keypoints2d(name, index)
             if not people:
                 out[name] = _empty_view()
                 continue
